@@ -1,0 +1,106 @@
+//! Strain energy, elastic force and stiffness of the element (DESIGN.md §3.1–3.2, paper Eqs. 10, 12).
+
+use super::{
+    ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SectionProps,
+    THETA, interpolate, scatter,
+};
+use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
+
+/// Strain-energy density ½(EA ε² + E J κ² + G J_t κ_t²) at a point (DESIGN.md §3.1), as a
+/// function of u = (r', r'', θ').
+///
+/// ε = |r'| − 1; κ² = |r' × r''|²/|r'|⁶ (frame-free); the twist κ_t = θ' − ψ' sin θ₂ + Ω·t uses
+/// the 3-2-1 angles of t in the local path frame (T, N1, N2): yaw ψ = atan2(t·N1, t·T),
+/// sin θ₂ = −t·N2, whose only singular direction (t ∥ N2) the string never approaches.
+pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionProps) -> S {
+    let a = [u[0], u[1], u[2]];
+    let b = [u[3], u[4], u[5]];
+    let aa = dot(&a, &a);
+    let n = aa.sqrt();
+    let eps = n - S::cst(1.0);
+    let ab = dot(&a, &b);
+    let kappa2 = (aa * dot(&b, &b) - ab * ab) / (aa * aa * aa);
+    // Components of r' in the path frame and their s-derivatives (the frame turns with s).
+    let x = dotc(&a, &fr.t);
+    let y = dotc(&a, &fr.n1);
+    let z = dotc(&a, &fr.n2);
+    let xs = dotc(&b, &fr.t) + dotc(&a, &fr.dt);
+    let ys = dotc(&b, &fr.n1) + dotc(&a, &fr.dn1);
+    let yaw_rate = (x * ys - y * xs) / (x * x + y * y);
+    let twist = u[6] + yaw_rate * z / n + dotc(&a, &fr.omega) / n;
+    S::cst(0.5)
+        * (S::cst(p.ea) * eps * eps + S::cst(p.ej) * kappa2 + S::cst(p.gj) * twist * twist)
+}
+
+impl GaussPoint {
+    /// u = (r', r'', θ') at this point.
+    fn strain_state(&self, q: &ElementVector, le: f64) -> [f64; 7] {
+        let a = interpolate(&self.ds, q);
+        let b = interpolate(&self.dds, q);
+        let th = (q[THETA[1]] - q[THETA[0]]) / le;
+        [a[0], a[1], a[2], b[0], b[1], b[2], th]
+    }
+
+    /// Adds scale · Bᵀ g, with B = ∂u/∂q_e.
+    fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
+        scatter(&self.ds, &g[0..3], scale, f);
+        scatter(&self.dds, &g[3..6], scale, f);
+        f[THETA[0]] -= scale * g[6] / le;
+        f[THETA[1]] += scale * g[6] / le;
+    }
+
+    /// B = ∂u/∂q_e (7×14).
+    fn strain_map(&self, le: f64) -> nalgebra::SMatrix<f64, 7, ELEMENT_DOFS> {
+        let mut b = nalgebra::SMatrix::<f64, 7, ELEMENT_DOFS>::zeros();
+        for (k, &slot) in super::SLOTS.iter().enumerate() {
+            for i in 0..3 {
+                b[(i, slot + i)] = self.ds[k];
+                b[(3 + i, slot + i)] = self.dds[k];
+            }
+        }
+        b[(6, THETA[0])] = -1.0 / le;
+        b[(6, THETA[1])] = 1.0 / le;
+        b
+    }
+}
+
+impl Element {
+    /// Strain energy U_e (Eq. 10) of the element at coordinates q.
+    pub fn strain_energy(&self, q: &ElementVector) -> f64 {
+        self.gauss
+            .iter()
+            .map(|g| g.w * strain_energy_density(&g.strain_state(q, self.le), &g.frame, &self.props))
+            .sum()
+    }
+
+    /// Adds the elastic force Q_e = ∂U_e/∂q (Eq. 12) to `f`; returns U_e.
+    pub fn add_elastic_force(&self, q: &ElementVector, f: &mut ElementVector) -> f64 {
+        let mut energy = 0.0;
+        for g in &self.gauss {
+            let u = g.strain_state(q, self.le);
+            let w = strain_energy_density(&seed1(&u), &g.frame, &self.props);
+            energy += g.w * w.re;
+            g.scatter_strain(&w.eps, g.w, self.le, f);
+        }
+        energy
+    }
+
+    /// Adds Q_e to `f` and `scale` · K_e (K_e = ∂Q_e/∂q, exact) to `k`.
+    pub fn add_elastic_tangent(
+        &self,
+        q: &ElementVector,
+        scale: f64,
+        f: &mut ElementVector,
+        k: &mut ElementMatrix,
+    ) {
+        for g in &self.gauss {
+            let u = g.strain_state(q, self.le);
+            let (_, grad, hess) =
+                hessian_parts(&strain_energy_density(&seed2(&u), &g.frame, &self.props));
+            g.scatter_strain(&grad, g.w, self.le, f);
+            let b = g.strain_map(self.le);
+            let h = nalgebra::SMatrix::<f64, 7, 7>::from_fn(|i, j| hess[i][j]);
+            *k += (b.transpose() * h * b) * (scale * g.w);
+        }
+    }
+}

@@ -1,0 +1,214 @@
+//! Inertia of the element: constant translational mass plus the rotary (spin and diametral)
+//! inertia of the cross-section with its quadratic-velocity terms (DESIGN.md §3.2, paper Eqs. 9, 11).
+//!
+//! The rotary kinetic energy density is ½ vᵀ m(r') v with v = (ṙ', θ̇); Lagrange's equations give
+//! the generalized force f = m v̇ + (∂m/∂r'·ṙ') v − ½ vᵀ (∂m/∂r') v, whose derivatives need
+//! only the first and second derivatives of m, taken exactly with dual numbers.
+
+use super::{
+    ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
+    SectionProps, THETA, interpolate, scatter,
+};
+use crate::autodiff::{Dual, Real, dot, dotc};
+
+/// Rotary kinetic metric m(r') (4×4) of T_rot = ½ ρJ |ṫ|² + ½ ρJ_p ω_t² (Eq. 9 integrated over
+/// the circular section, ρJ = ρJ_p/2), with ω_t = θ̇ − ψ̇ sin θ₂ = θ̇ + g·ṙ' in the path frame.
+pub fn rotary_metric<S: Real>(a: &[S; 3], fr: &GaussFrame, p: &SectionProps) -> [[S; 4]; 4] {
+    let aa = dot(a, a);
+    let n = aa.sqrt();
+    let x = dotc(a, &fr.t);
+    let y = dotc(a, &fr.n1);
+    let z = dotc(a, &fr.n2);
+    let c = z / (n * (x * x + y * y));
+    let g: [S; 3] = std::array::from_fn(|i| c * (x * S::cst(fr.n1[i]) - y * S::cst(fr.t[i])));
+    let ip = S::cst(p.polar_inertia);
+    let id = S::cst(0.5 * p.polar_inertia);
+    let mut m = [[S::cst(0.0); 4]; 4];
+    for i in 0..3 {
+        for j in 0..3 {
+            let delta = S::cst(if i == j { 1.0 } else { 0.0 });
+            m[i][j] = id * (delta - a[i] * a[j] / aa) / aa + ip * g[i] * g[j];
+        }
+        m[i][3] = ip * g[i];
+        m[3][i] = m[i][3];
+    }
+    m[3][3] = ip;
+    m
+}
+
+type Metric<S> = [[S; 4]; 4];
+
+impl GaussPoint {
+    /// (r', ṙ' and θ̇, r̈' and θ̈) at this point.
+    fn rotary_state(
+        &self,
+        q: &ElementVector,
+        qd: &ElementVector,
+        qdd: &ElementVector,
+    ) -> ([f64; 3], [f64; 4], [f64; 4]) {
+        let with_spin = |x: &ElementVector| {
+            let r = interpolate(&self.ds, x);
+            [
+                r[0],
+                r[1],
+                r[2],
+                self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]],
+            ]
+        };
+        (interpolate(&self.ds, q), with_spin(qd), with_spin(qdd))
+    }
+
+    /// Adds scale · Bvᵀ f with Bv = ∂v/∂q̇_e.
+    fn scatter_rotary(&self, f: &[f64; 4], scale: f64, out: &mut ElementVector) {
+        scatter(&self.ds, &f[0..3], scale, out);
+        out[THETA[0]] += scale * self.lin[0] * f[3];
+        out[THETA[1]] += scale * self.lin[1] * f[3];
+    }
+
+    /// Bv = ∂v/∂q̇_e (4×14); its first three rows are also ∂r'/∂q_e.
+    fn rotary_map(&self) -> nalgebra::SMatrix<f64, 4, ELEMENT_DOFS> {
+        let mut b = nalgebra::SMatrix::<f64, 4, ELEMENT_DOFS>::zeros();
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            for i in 0..3 {
+                b[(i, slot + i)] = self.ds[k];
+            }
+        }
+        b[(3, THETA[0])] = self.lin[0];
+        b[(3, THETA[1])] = self.lin[1];
+        b
+    }
+}
+
+/// f = m v̇ + Σ_k ṙ'_k ∂_k m v − ½ [i < 3] vᵀ ∂_i m v, from m and its first derivatives dm[k].
+fn rotary_force(m: &Metric<f64>, dm: &[Metric<f64>; 3], v: &[f64; 4], vd: &[f64; 4]) -> [f64; 4] {
+    std::array::from_fn(|i| {
+        let mut f = 0.0;
+        for j in 0..4 {
+            f += m[i][j] * vd[j];
+            for (k, dmk) in dm.iter().enumerate() {
+                f += v[k] * dmk[i][j] * v[j];
+            }
+        }
+        if i < 3 {
+            f -= 0.5 * quad(&dm[i], v);
+        }
+        f
+    })
+}
+
+fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
+    (0..4).map(|p| (0..4).map(|r| v[p] * m[p][r] * v[r]).sum::<f64>()).sum()
+}
+
+impl Element {
+    /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) to `f`.
+    pub fn add_inertia_force(
+        &self,
+        q: &ElementVector,
+        qd: &ElementVector,
+        qdd: &ElementVector,
+        f: &mut ElementVector,
+    ) {
+        self.add_translational_inertia(qdd, f);
+        for g in &self.gauss {
+            let (a, v, vd) = g.rotary_state(q, qd, qdd);
+            let seeded: [Dual<f64, 3>; 3] = crate::autodiff::seed1(&a);
+            let md = rotary_metric(&seeded, &g.frame, &self.props);
+            let m = md.map(|r| r.map(|x| x.re));
+            let dm: [Metric<f64>; 3] = std::array::from_fn(|k| md.map(|r| r.map(|x| x.eps[k])));
+            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+        }
+    }
+
+    /// Adds the inertia force to `f` and its exact Jacobian
+    /// c_acc ∂f/∂q̈ + c_vel ∂f/∂q̇ + c_pos ∂f/∂q to `k`.
+    pub fn add_inertia_tangent(
+        &self,
+        q: &ElementVector,
+        qd: &ElementVector,
+        qdd: &ElementVector,
+        [c_acc, c_vel, c_pos]: [f64; 3],
+        f: &mut ElementVector,
+        k: &mut ElementMatrix,
+    ) {
+        self.add_translational_inertia(qdd, f);
+        for (i, &si) in SLOTS.iter().enumerate() {
+            for (j, &sj) in SLOTS.iter().enumerate() {
+                for d in 0..3 {
+                    k[(si + d, sj + d)] += c_acc * self.mass[i][j];
+                }
+            }
+        }
+        for g in &self.gauss {
+            let (a, v, vd) = g.rotary_state(q, qd, qdd);
+            let md = rotary_metric(&crate::autodiff::seed2(&a), &g.frame, &self.props);
+            let m = md.map(|r| r.map(|x| x.re.re));
+            let dm: [Metric<f64>; 3] = std::array::from_fn(|l| md.map(|r| r.map(|x| x.re.eps[l])));
+            let ddm: [[Metric<f64>; 3]; 3] = std::array::from_fn(|l| {
+                std::array::from_fn(|kk| md.map(|r| r.map(|x| x.eps[l].eps[kk])))
+            });
+            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+            // ∂f/∂v
+            let gyro = nalgebra::SMatrix::<f64, 4, 4>::from_fn(|i, l| {
+                let mut s = 0.0;
+                for kk in 0..3 {
+                    s += v[kk] * dm[kk][i][l];
+                }
+                if l < 3 {
+                    s += (0..4).map(|j| dm[l][i][j] * v[j]).sum::<f64>();
+                }
+                if i < 3 {
+                    s -= (0..4).map(|r| dm[i][l][r] * v[r]).sum::<f64>();
+                }
+                s
+            });
+            // ∂f/∂r'
+            let kpos = nalgebra::SMatrix::<f64, 4, 3>::from_fn(|i, l| {
+                let mut s = 0.0;
+                for j in 0..4 {
+                    s += dm[l][i][j] * vd[j];
+                    for kk in 0..3 {
+                        s += v[kk] * ddm[l][kk][i][j] * v[j];
+                    }
+                }
+                if i < 3 {
+                    s -= 0.5 * quad(&ddm[l][i], &v);
+                }
+                s
+            });
+            let mass = nalgebra::SMatrix::<f64, 4, 4>::from_fn(|i, j| m[i][j]);
+            let bv = g.rotary_map();
+            let ba = bv.fixed_rows::<3>(0);
+            let bvt = bv.transpose();
+            *k += bvt * (mass * (c_acc * g.w) + gyro * (c_vel * g.w)) * bv
+                + bvt * (kpos * (c_pos * g.w)) * ba;
+        }
+    }
+
+    /// Kinetic energy T_e (Eq. 9).
+    pub fn kinetic_energy(&self, q: &ElementVector, qd: &ElementVector) -> f64 {
+        let mut t = 0.0;
+        for (i, &si) in SLOTS.iter().enumerate() {
+            for (j, &sj) in SLOTS.iter().enumerate() {
+                for d in 0..3 {
+                    t += 0.5 * self.mass[i][j] * qd[si + d] * qd[sj + d];
+                }
+            }
+        }
+        for g in &self.gauss {
+            let (a, v, _) = g.rotary_state(q, qd, qd);
+            t += 0.5 * g.w * quad(&rotary_metric(&a, &g.frame, &self.props), &v);
+        }
+        t
+    }
+
+    fn add_translational_inertia(&self, qdd: &ElementVector, f: &mut ElementVector) {
+        for (i, &si) in SLOTS.iter().enumerate() {
+            for (j, &sj) in SLOTS.iter().enumerate() {
+                for d in 0..3 {
+                    f[si + d] += self.mass[i][j] * qdd[sj + d];
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,190 @@
+//! One ANCF beam element with an axial rotation coordinate (DESIGN.md §3.1–3.2).
+//!
+//! Element coordinates `q_e = [r_α, θ_α, r'_α, r_β, θ_β, r'_β]` (14). The translational mass is
+//! constant; the rotary (spin and diametral) inertia, the elastic force and all their tangents
+//! come from energies written once and differentiated exactly with [`crate::autodiff`].
+
+mod elastic;
+mod inertia;
+mod shape;
+
+pub use shape::{GAUSS, hermite};
+
+use crate::well::PathPoint;
+
+/// Coordinates per node: position (3), axial rotation (1), slope (3).
+pub const NODE_DOFS: usize = 7;
+/// Coordinates per element.
+pub const ELEMENT_DOFS: usize = 2 * NODE_DOFS;
+/// Offsets of the four vector slots r_α, r'_α, r_β, r'_β in `q_e`; the Hermite shape function
+/// S_k multiplies slot k.
+pub const SLOTS: [usize; 4] = [0, 4, 7, 11];
+/// Offsets of θ_α and θ_β in `q_e`.
+pub const THETA: [usize; 2] = [3, 10];
+
+/// 14×14 element matrix.
+pub type ElementMatrix = nalgebra::SMatrix<f64, ELEMENT_DOFS, ELEMENT_DOFS>;
+/// 14-vector of element coordinates or forces.
+pub type ElementVector = [f64; ELEMENT_DOFS];
+
+/// Cross-section properties per unit length (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SectionProps {
+    /// Axial stiffness EA (N).
+    pub ea: f64,
+    /// Bending stiffness EJ (N·m²), equal about both axes (circular section).
+    pub ej: f64,
+    /// Torsional stiffness GJ_t (N·m²).
+    pub gj: f64,
+    /// Mass per length ρA (kg/m).
+    pub mass: f64,
+    /// Polar mass moment of inertia per length ρJ_p (kg·m).
+    pub polar_inertia: f64,
+    /// Outer radius (m).
+    pub outer_radius: f64,
+}
+
+impl SectionProps {
+    /// Properties of a tube od/id (id = 0: solid) of a material E, ν; mass and polar inertia
+    /// per length default to the tube's own from `density` when not given.
+    pub fn tube(
+        od: f64,
+        id: f64,
+        e: f64,
+        nu: f64,
+        density: f64,
+        mass_per_length: Option<f64>,
+        inertia_per_length: Option<f64>,
+    ) -> Self {
+        let area = std::f64::consts::PI / 4.0 * (od * od - id * id);
+        let j = std::f64::consts::PI / 64.0 * (od.powi(4) - id.powi(4));
+        let g = e / (2.0 * (1.0 + nu));
+        SectionProps {
+            ea: e * area,
+            ej: e * j,
+            gj: g * 2.0 * j,
+            mass: mass_per_length.unwrap_or(density * area),
+            polar_inertia: inertia_per_length.unwrap_or(density * 2.0 * j),
+            outer_radius: od / 2.0,
+        }
+    }
+}
+
+/// The planned path's frame at a Gauss point, fixed to the material point (Lagrangian): T, N1,
+/// N2, their derivatives along s, and the Darboux vector.
+#[derive(Clone, Copy, Debug)]
+pub struct GaussFrame {
+    pub t: [f64; 3],
+    pub n1: [f64; 3],
+    pub n2: [f64; 3],
+    pub dt: [f64; 3],
+    pub dn1: [f64; 3],
+    pub omega: [f64; 3],
+}
+
+impl GaussFrame {
+    pub fn from_path(p: &PathPoint) -> Self {
+        let arr = |v: nalgebra::Vector3<f64>| [v.x, v.y, v.z];
+        GaussFrame {
+            t: arr(p.tangent),
+            n1: arr(p.normal1),
+            n2: arr(p.normal2),
+            dt: arr(p.darboux.cross(&p.tangent)),
+            dn1: arr(p.darboux.cross(&p.normal1)),
+            omega: arr(p.darboux),
+        }
+    }
+}
+
+/// Shape data and frame at one quadrature point.
+#[derive(Clone, Copy, Debug)]
+struct GaussPoint {
+    /// Quadrature weight times the Jacobian l_e/2.
+    w: f64,
+    /// S_k, ∂S_k/∂s, ∂²S_k/∂s² for the four slots.
+    s: [f64; 4],
+    ds: [f64; 4],
+    dds: [f64; 4],
+    /// θ interpolation (1 − ξ)/2, (1 + ξ)/2.
+    lin: [f64; 2],
+    frame: GaussFrame,
+}
+
+/// One beam element of reference length `le`, straight in its stress-free state.
+#[derive(Clone, Debug)]
+pub struct Element {
+    pub le: f64,
+    pub props: SectionProps,
+    gauss: [GaussPoint; GAUSS.len()],
+    /// ρA ∫ S_i S_j ds: the constant translational mass, per slot pair (times I₃).
+    mass: [[f64; 4]; 4],
+    /// ∫ S_k ds: the consistent load of a uniform distributed force.
+    load: [f64; 4],
+}
+
+impl Element {
+    /// An element whose Gauss points carry the path frames `frame_at(s)` at arc length s ∈ [0, le].
+    pub fn new(le: f64, props: SectionProps, frame_at: impl Fn(f64) -> GaussFrame) -> Self {
+        let gauss = GAUSS.map(|(xi, wq)| {
+            let (s, ds, dds) = hermite(xi, le);
+            GaussPoint {
+                w: wq * le / 2.0,
+                s,
+                ds,
+                dds,
+                lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+                frame: frame_at((1.0 + xi) * le / 2.0),
+            }
+        });
+        let mut mass = [[0.0; 4]; 4];
+        let mut load = [0.0; 4];
+        for g in &gauss {
+            for (i, row) in mass.iter_mut().enumerate() {
+                load[i] += g.w * g.s[i];
+                for (m, sj) in row.iter_mut().zip(g.s) {
+                    *m += g.w * props.mass * g.s[i] * sj;
+                }
+            }
+        }
+        Element {
+            le,
+            props,
+            gauss,
+            mass,
+            load,
+        }
+    }
+
+    /// Consistent nodal forces of a uniform force per length `w` (e.g. weight).
+    pub fn distributed_load(&self, w: [f64; 3]) -> ElementVector {
+        let mut f = [0.0; ELEMENT_DOFS];
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            for i in 0..3 {
+                f[slot + i] = self.load[k] * w[i];
+            }
+        }
+        f
+    }
+}
+
+/// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
+#[inline(always)]
+fn interpolate(c: &[f64; 4], x: &ElementVector) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for (k, &slot) in SLOTS.iter().enumerate() {
+        for i in 0..3 {
+            r[i] += c[k] * x[slot + i];
+        }
+    }
+    r
+}
+
+/// f[slot_k + i] += scale c_k g_i: the transpose of [`interpolate`].
+#[inline(always)]
+fn scatter(c: &[f64; 4], g: &[f64], scale: f64, f: &mut ElementVector) {
+    for (k, &slot) in SLOTS.iter().enumerate() {
+        for i in 0..3 {
+            f[slot + i] += scale * c[k] * g[i];
+        }
+    }
+}

@@ -1,0 +1,11 @@
+//! Rotary drillstring–wellbore dynamics after Li et al. (Machines 2026): ANCF beam elements with
+//! an axial rotation coordinate, integrated with HHT-α. See DESIGN.md for the model.
+//!
+//! Data flows one way: well path → string mesh → model state → integrator step → outputs.
+
+pub mod autodiff;
+pub mod beam;
+pub mod simulation;
+pub mod solver;
+pub mod string;
+pub mod well;

@@ -1,0 +1,333 @@
+//! HHT-α integration with modified Newton (DESIGN.md §3.5).
+//!
+//! Unknown per step: the free accelerations a_{n+1}; the Newmark relations give q and q̇. The
+//! residual is I(q, q̇, q̈)_{n+1} + (1 + α) F_{n+1} − α F_n. The iteration matrix is factored only
+//! when Newton slows down (or the step size changes): the factorization is reused across
+//! iterations and steps.
+
+use super::{Dynamics, SparseLu, Tangent};
+
+/// Integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HhtParams {
+    /// α ∈ [−1/3, 0]; 0 gives the trapezoidal rule (no numerical damping).
+    pub alpha: f64,
+    pub beta: f64,
+    pub gamma: f64,
+    /// Newton converges when ‖Δq̈‖∞ ≤ tol · max(‖q̈‖∞, 1).
+    pub tol: f64,
+    pub max_iterations: usize,
+    /// A contraction ‖Δ_k‖/‖Δ_{k−1}‖ above this triggers a fresh tangent and factorization.
+    pub refactor_rate: f64,
+    /// How many times a failing step is halved before the step is reported failed.
+    pub max_halvings: u32,
+}
+
+impl HhtParams {
+    /// The standard parameter family: β = (1 − α)²/4, γ = ½ − α.
+    pub fn with_alpha(alpha: f64) -> Self {
+        HhtParams {
+            alpha,
+            beta: (1.0 - alpha).powi(2) / 4.0,
+            gamma: 0.5 - alpha,
+            tol: 1e-5,
+            max_iterations: 30,
+            refactor_rate: 0.25,
+            max_halvings: 5,
+        }
+    }
+}
+
+impl Default for HhtParams {
+    fn default() -> Self {
+        HhtParams::with_alpha(-0.3)
+    }
+}
+
+/// Why a step failed; the integrator state is that of the last good step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    NoConvergence { t: f64, h: f64 },
+    NonFinite { t: f64 },
+    Linear(String),
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::NoConvergence { t, h } => {
+                write!(f, "Newton did not converge at t = {t} s with step {h} s")
+            }
+            StepError::NonFinite { t } => write!(f, "non-finite residual at t = {t} s"),
+            StepError::Linear(m) => f.write_str(m),
+        }
+    }
+}
+
+/// Work counters since the integrator was made.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    pub steps: u64,
+    pub iterations: u64,
+    pub factorizations: u64,
+    pub failed_steps: u64,
+}
+
+/// A committed state: time, coordinates, velocities, accelerations and the forces F at that time.
+#[derive(Clone, Debug, PartialEq)]
+struct Committed {
+    t: f64,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    forces: Vec<f64>,
+}
+
+/// HHT-α integrator holding the state of one model.
+pub struct Hht {
+    pub params: HhtParams,
+    state: Committed,
+    snapshot: Committed,
+    trial: Committed,
+    inertia: Vec<f64>,
+    rhs: Vec<f64>,
+    values: Vec<f64>,
+    lu: SparseLu,
+    /// Step size of the current factorization (NaN: none).
+    lu_h: f64,
+    pub stats: StepStats,
+}
+
+impl Hht {
+    /// Starts at (q0, q̇0) at time t0 with the accelerations that satisfy the equations of motion.
+    pub fn new(
+        model: &mut dyn Dynamics,
+        t0: f64,
+        q0: &[f64],
+        v0: &[f64],
+        params: HhtParams,
+    ) -> Result<Self, StepError> {
+        let n = model.dofs();
+        let ff = model.first_free();
+        let pattern = model.pattern().clone();
+        let zeros = vec![0.0; n];
+        let state = Committed {
+            t: t0,
+            q: q0.to_vec(),
+            v: v0.to_vec(),
+            a: zeros.clone(),
+            forces: zeros.clone(),
+        };
+        let mut hht = Hht {
+            params,
+            snapshot: state.clone(),
+            trial: state.clone(),
+            state,
+            inertia: zeros,
+            rhs: vec![0.0; n - ff],
+            values: vec![0.0; pattern.nnz()],
+            lu: SparseLu::new(&pattern).map_err(StepError::Linear)?,
+            lu_h: f64::NAN,
+            stats: StepStats::default(),
+        };
+        // I is linear in q̈: one solve with the mass matrix gives the consistent accelerations.
+        hht.values.fill(0.0);
+        let s = &mut hht.state;
+        model.evaluate(
+            t0,
+            &s.q,
+            &s.v,
+            &s.a,
+            &mut hht.inertia,
+            &mut s.forces,
+            Some(Tangent {
+                values: &mut hht.values,
+                c_acc: 1.0,
+                c_vel: 0.0,
+                c_pos: 0.0,
+                w: 0.0,
+            }),
+        );
+        for (k, r) in hht.rhs.iter_mut().enumerate() {
+            *r = -(hht.inertia[ff + k] + s.forces[ff + k]);
+        }
+        hht.lu.factor(&hht.values).map_err(StepError::Linear)?;
+        hht.lu.solve(&mut hht.rhs);
+        s.a[ff..].copy_from_slice(&hht.rhs);
+        if s.a.iter().any(|x| !x.is_finite()) {
+            return Err(StepError::NonFinite { t: t0 });
+        }
+        Ok(hht)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+    pub fn q(&self) -> &[f64] {
+        &self.state.q
+    }
+    pub fn v(&self) -> &[f64] {
+        &self.state.v
+    }
+    pub fn a(&self) -> &[f64] {
+        &self.state.a
+    }
+    /// The forces F at the committed time (their prescribed rows are the reactions' force part).
+    pub fn forces(&self) -> &[f64] {
+        &self.state.forces
+    }
+
+    /// Replaces the committed state (e.g. a restored FMU state); drops the factorization.
+    pub fn set_state(&mut self, t: f64, q: &[f64], v: &[f64], a: &[f64], forces: &[f64]) {
+        let s = &mut self.state;
+        s.t = t;
+        s.q.copy_from_slice(q);
+        s.v.copy_from_slice(v);
+        s.a.copy_from_slice(a);
+        s.forces.copy_from_slice(forces);
+        self.lu_h = f64::NAN;
+    }
+
+    /// Advances by `h` in equal internal steps no longer than `h_max`; a failing step is retried
+    /// as two halves, up to `max_halvings` deep. On failure the state is the one before the call.
+    pub fn advance(
+        &mut self,
+        model: &mut dyn Dynamics,
+        h: f64,
+        h_max: f64,
+    ) -> Result<(), StepError> {
+        let t_end = self.state.t + h;
+        self.snapshot.clone_from(&self.state);
+        let n = ((h / h_max) - 1e-9).ceil().max(1.0) as usize;
+        for _ in 0..n {
+            if let Err(e) = self.step_halving(model, h / n as f64, 0) {
+                self.state.clone_from(&self.snapshot);
+                return Err(e);
+            }
+        }
+        self.state.t = t_end;
+        Ok(())
+    }
+
+    fn step_halving(
+        &mut self,
+        model: &mut dyn Dynamics,
+        h: f64,
+        depth: u32,
+    ) -> Result<(), StepError> {
+        match self.step(model, h) {
+            Err(_) if depth < self.params.max_halvings => {
+                self.step_halving(model, h / 2.0, depth + 1)?;
+                self.step_halving(model, h / 2.0, depth + 1)
+            }
+            r => r,
+        }
+    }
+
+    /// One HHT step of size h; commits only on convergence.
+    pub fn step(&mut self, model: &mut dyn Dynamics, h: f64) -> Result<(), StepError> {
+        let p = self.params;
+        let ff = model.first_free();
+        let (t0, t1) = (self.state.t, self.state.t + h);
+        let (bh2, gh) = (p.beta * h * h, p.gamma * h);
+        // Predictor: a_{n+1} = a_n, q and q̇ from the Newmark relations.
+        {
+            let (s, tr) = (&self.state, &mut self.trial);
+            tr.a.copy_from_slice(&s.a);
+            tr.q[..ff].copy_from_slice(&s.q[..ff]);
+            tr.v[..ff].copy_from_slice(&s.v[..ff]);
+            for i in ff..s.q.len() {
+                tr.q[i] = s.q[i] + h * s.v[i] + h * h * 0.5 * s.a[i];
+                tr.v[i] = s.v[i] + h * s.a[i];
+            }
+            model.drive(t0, h, &mut tr.q, &mut tr.v, &mut tr.a);
+            let prescribed = tr.q[..ff].iter().chain(&tr.v[..ff]).chain(&tr.a[..ff]);
+            if prescribed.into_iter().any(|x| !x.is_finite()) {
+                return Err(StepError::NonFinite { t: t1 });
+            }
+        }
+        let mut fresh = false;
+        let mut last = f64::INFINITY;
+        for _ in 0..p.max_iterations {
+            self.stats.iterations += 1;
+            let refactor = !self.lu.is_factored() || self.lu_h != h;
+            let tr = &mut self.trial;
+            let tangent = if refactor {
+                self.values.fill(0.0);
+                Some(Tangent {
+                    values: &mut self.values,
+                    c_acc: 1.0,
+                    c_vel: gh,
+                    c_pos: bh2,
+                    w: 1.0 + p.alpha,
+                })
+            } else {
+                None
+            };
+            model.evaluate(
+                t1,
+                &tr.q,
+                &tr.v,
+                &tr.a,
+                &mut self.inertia,
+                &mut tr.forces,
+                tangent,
+            );
+            for (k, r) in self.rhs.iter_mut().enumerate() {
+                let i = ff + k;
+                *r = -(self.inertia[i] + (1.0 + p.alpha) * tr.forces[i]
+                    - p.alpha * self.state.forces[i]);
+            }
+            if self.rhs.iter().any(|x| !x.is_finite()) {
+                self.fail();
+                return Err(StepError::NonFinite { t: t1 });
+            }
+            if refactor {
+                self.stats.factorizations += 1;
+                fresh = true;
+                if let Err(e) = self.lu.factor(&self.values) {
+                    self.fail();
+                    return Err(StepError::Linear(e));
+                }
+                self.lu_h = h;
+            }
+            self.lu.solve(&mut self.rhs);
+            let mut norm: f64 = 0.0;
+            let mut scale: f64 = 1.0;
+            for (k, &da) in self.rhs.iter().enumerate() {
+                let i = ff + k;
+                tr.a[i] += da;
+                tr.q[i] += bh2 * da;
+                tr.v[i] += gh * da;
+                norm = norm.max(da.abs());
+                scale = scale.max(tr.a[i].abs());
+            }
+            if !norm.is_finite() {
+                self.fail();
+                return Err(StepError::NonFinite { t: t1 });
+            }
+            if norm <= p.tol * scale {
+                tr.t = t1;
+                std::mem::swap(&mut self.state, &mut self.trial);
+                self.stats.steps += 1;
+                return Ok(());
+            }
+            // Slow contraction with an old matrix: refresh it. With a fresh one, keep iterating.
+            if norm > p.refactor_rate * last && !fresh {
+                self.lu_h = f64::NAN;
+            }
+            if norm > 1e6 * last {
+                break;
+            }
+            fresh = false;
+            last = norm;
+        }
+        self.fail();
+        Err(StepError::NoConvergence { t: t0, h })
+    }
+
+    fn fail(&mut self) {
+        self.stats.failed_steps += 1;
+        self.lu_h = f64::NAN;
+    }
+}

@@ -1,0 +1,124 @@
+//! Sparse LU of the iteration matrix on faer: symbolic factorization once per pattern, numeric
+//! factorizations and solves into preallocated workspaces (no allocation in the step loop).
+
+use faer::Par;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::SymbolicSparseColMatRef;
+use faer::sparse::linalg::lu::{NumericLu, SymbolicLu, factorize_symbolic_lu};
+use faer::sparse::{SparseColMatRef, linalg::LuError};
+
+/// Compressed-sparse-column pattern of a square matrix (row indices sorted in each column).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SparsePattern {
+    pub n: usize,
+    pub col_ptr: Vec<usize>,
+    pub row_idx: Vec<usize>,
+}
+
+impl SparsePattern {
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// Position of entry (row, col) in the value array, if it is in the pattern.
+    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
+        let (lo, hi) = (self.col_ptr[col], self.col_ptr[col + 1]);
+        self.row_idx[lo..hi]
+            .binary_search(&row)
+            .ok()
+            .map(|k| lo + k)
+    }
+
+    /// y = A x for values in this pattern.
+    pub fn mul_vec(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        for (c, &xc) in x.iter().enumerate() {
+            for k in self.col_ptr[c]..self.col_ptr[c + 1] {
+                y[self.row_idx[k]] += values[k] * xc;
+            }
+        }
+    }
+}
+
+/// A reusable LU factorization for one sparsity pattern.
+pub struct SparseLu {
+    pattern: SparsePattern,
+    symbolic: SymbolicLu<usize>,
+    numeric: NumericLu<usize, f64>,
+    factor_mem: MemBuffer,
+    solve_mem: MemBuffer,
+    factored: bool,
+}
+
+impl SparseLu {
+    /// Computes the symbolic factorization (fill-reducing ordering, elimination structure).
+    pub fn new(pattern: &SparsePattern) -> Result<Self, String> {
+        let sym = SymbolicSparseColMatRef::new_checked(
+            pattern.n,
+            pattern.n,
+            &pattern.col_ptr,
+            None,
+            &pattern.row_idx,
+        );
+        let symbolic = factorize_symbolic_lu(sym, Default::default())
+            .map_err(|e| format!("symbolic LU failed: {e:?}"))?;
+        let factor_mem = MemBuffer::try_new(
+            symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
+        )
+        .map_err(|_| "out of memory for the LU workspace".to_string())?;
+        let solve_mem = MemBuffer::try_new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq))
+            .map_err(|_| "out of memory for the solve workspace".to_string())?;
+        Ok(SparseLu {
+            pattern: pattern.clone(),
+            symbolic,
+            numeric: NumericLu::new(),
+            factor_mem,
+            solve_mem,
+            factored: false,
+        })
+    }
+
+    /// Numeric factorization of the matrix with these values (in pattern order).
+    pub fn factor(&mut self, values: &[f64]) -> Result<(), String> {
+        self.factored = false;
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err("iteration matrix has non-finite entries".into());
+        }
+        let p = &self.pattern;
+        let sym = SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx);
+        let mat = SparseColMatRef::new(sym, values);
+        self.symbolic
+            .factorize_numeric_lu(
+                &mut self.numeric,
+                mat,
+                Par::Seq,
+                MemStack::new(&mut self.factor_mem),
+                Default::default(),
+            )
+            .map_err(|e| match e {
+                LuError::SymbolicSingular { index } => {
+                    format!("iteration matrix is singular at pivot {index}")
+                }
+                LuError::Generic(g) => format!("LU failed: {g:?}"),
+            })?;
+        self.factored = true;
+        Ok(())
+    }
+
+    pub fn is_factored(&self) -> bool {
+        self.factored
+    }
+
+    /// Solves A x = rhs in place with the last factorization.
+    pub fn solve(&mut self, rhs: &mut [f64]) {
+        debug_assert!(self.factored);
+        let n = self.pattern.n;
+        let lu = faer::sparse::linalg::lu::LuRef::new_unchecked(&self.symbolic, &self.numeric);
+        lu.solve_in_place_with_conj(
+            faer::Conj::No,
+            faer::MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.solve_mem),
+        );
+    }
+}

@@ -1,0 +1,52 @@
+//! Time integration (HHT-α with Newton), statics and the sparse linear solver (DESIGN.md §3.5).
+//!
+//! The solver knows nothing of beams: a model is a [`Dynamics`], second-order equations
+//! `I(q, q̇, q̈) + F(q, q̇, t) = 0` over coordinates whose first few are prescribed.
+
+mod hht;
+mod linear;
+mod statics;
+
+pub use hht::{Hht, HhtParams, StepError, StepStats};
+pub use linear::{SparseLu, SparsePattern};
+pub use statics::{StaticsError, solve_statics};
+
+/// Where and how to add the iteration matrix
+/// `c_acc ∂I/∂q̈ + c_vel ∂I/∂q̇ + c_pos ∂I/∂q + w (c_vel ∂F/∂q̇ + c_pos ∂F/∂q)` over the free rows and
+/// columns, in the model's [`SparsePattern`] order.
+pub struct Tangent<'a> {
+    pub values: &'a mut [f64],
+    pub c_acc: f64,
+    pub c_vel: f64,
+    pub c_pos: f64,
+    /// Weight of the force part (1 + α in HHT).
+    pub w: f64,
+}
+
+/// A mechanical model in the form the integrators need.
+pub trait Dynamics {
+    /// Number of coordinates, prescribed ones included.
+    fn dofs(&self) -> usize;
+    /// Coordinates `0..first_free()` are prescribed, the rest unknown.
+    fn first_free(&self) -> usize;
+    /// Pattern of the iteration matrix over the free coordinates.
+    fn pattern(&self) -> &SparsePattern;
+    /// Writes the prescribed coordinates, velocities and accelerations at time `t + h`, given
+    /// the state at `t` in the same slots.
+    fn drive(&self, t: f64, h: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]);
+    /// Inertia force I(q, q̇, q̈) and the other forces F = internal − external at time t, over
+    /// all coordinates (the prescribed rows are the reactions); adds the iteration matrix if asked.
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        inertia: &mut [f64],
+        forces: &mut [f64],
+        tangent: Option<Tangent<'_>>,
+    );
+    /// Scales the external loads (statics load stepping); 1 is the full load.
+    fn set_load_scale(&mut self, scale: f64);
+}

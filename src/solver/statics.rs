@@ -1,0 +1,98 @@
+//! Static equilibrium F(q) = 0 by Newton with adaptive load stepping (DESIGN.md §3.5).
+
+use super::{Dynamics, SparseLu, Tangent};
+
+/// Why statics failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticsError(pub String);
+
+impl std::fmt::Display for StaticsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Solves the static equilibrium of `model` at time t, starting from (and writing to) `q`.
+/// The external loads are ramped from 0 to 1; an increment whose Newton iteration fails is
+/// halved. Velocities and accelerations are zero. Returns the number of Newton iterations.
+pub fn solve_statics(
+    model: &mut dyn Dynamics,
+    t: f64,
+    q: &mut [f64],
+    first_increment: f64,
+) -> Result<usize, StaticsError> {
+    let n = model.dofs();
+    let ff = model.first_free();
+    let pattern = model.pattern().clone();
+    let mut lu = SparseLu::new(&pattern).map_err(StaticsError)?;
+    let mut values = vec![0.0; pattern.nnz()];
+    let zeros = vec![0.0; n];
+    let mut inertia = vec![0.0; n];
+    let mut forces = vec![0.0; n];
+    let mut rhs = vec![0.0; n - ff];
+    let mut good = q.to_vec();
+    let (mut lambda, mut inc) = (0.0_f64, first_increment.clamp(1e-6, 1.0));
+    let mut total = 0;
+    while lambda < 1.0 {
+        let target = (lambda + inc).min(1.0);
+        model.set_load_scale(target);
+        let mut converged = false;
+        for _ in 0..40 {
+            total += 1;
+            values.fill(0.0);
+            model.evaluate(
+                t,
+                q,
+                &zeros,
+                &zeros,
+                &mut inertia,
+                &mut forces,
+                Some(Tangent {
+                    values: &mut values,
+                    c_acc: 0.0,
+                    c_vel: 0.0,
+                    c_pos: 1.0,
+                    w: 1.0,
+                }),
+            );
+            for (k, r) in rhs.iter_mut().enumerate() {
+                *r = -forces[ff + k];
+            }
+            if rhs.iter().any(|x| !x.is_finite()) || lu.factor(&values).is_err() {
+                break;
+            }
+            lu.solve(&mut rhs);
+            let mut norm: f64 = 0.0;
+            let mut scale: f64 = 1.0;
+            for (k, dq) in rhs.iter().enumerate() {
+                q[ff + k] += dq;
+                norm = norm.max(dq.abs());
+                scale = scale.max(q[ff + k].abs());
+            }
+            if !norm.is_finite() {
+                break;
+            }
+            if norm <= 1e-11 * scale {
+                converged = true;
+                break;
+            }
+        }
+        if converged {
+            lambda = target;
+            good.copy_from_slice(q);
+            inc = (inc * 2.0).min(1.0);
+        } else {
+            q.copy_from_slice(&good);
+            inc /= 4.0;
+            if inc < 1e-6 {
+                model.set_load_scale(1.0);
+                return Err(StaticsError(format!(
+                    "static equilibrium not found: load stepping stalled at {:.4} of the load",
+                    lambda
+                )));
+            }
+        }
+    }
+    model.set_load_scale(1.0);
+    Ok(total)
+}

@@ -1,0 +1,11 @@
+//! The planned well: survey stations → minimum-curvature trajectory with a rotation-minimizing
+//! frame (DESIGN.md §3.1), and (later) the hole sections along it.
+
+mod path;
+mod survey;
+
+pub use path::{PathPoint, WellPath};
+pub use survey::{Station, direction};
+
+/// A 3-vector in the global frame: x north, y east, z true vertical depth (down).
+pub type Vec3 = nalgebra::Vector3<f64>;

@@ -1,0 +1,27 @@
+//! Survey stations: measured depth, inclination and azimuth.
+
+use super::Vec3;
+
+/// One survey station (SI: metres and radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Station {
+    pub md: f64,
+    pub inc: f64,
+    pub azi: f64,
+}
+
+impl Station {
+    /// A station from the survey convention (degrees).
+    pub fn from_degrees(md: f64, inc_deg: f64, azi_deg: f64) -> Self {
+        Station {
+            md,
+            inc: inc_deg.to_radians(),
+            azi: azi_deg.to_radians(),
+        }
+    }
+}
+
+/// Unit tangent for an inclination (from vertical) and azimuth (from north towards east).
+pub fn direction(inc: f64, azi: f64) -> Vec3 {
+    Vec3::new(inc.sin() * azi.cos(), inc.sin() * azi.sin(), inc.cos())
+}

@@ -3,7 +3,7 @@
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepError, Tangent};
-use crate::string::DrillString;
+use crate::string::{DrillString, FIRST_FREE};
 use crate::well::{Vec3, WellPath};
 
 /// Standard gravity (m/s²).
@@ -63,8 +63,8 @@ impl Model {
         let mut weight = vec![0.0; n];
         for (e, el) in string.elements.iter().enumerate() {
             // Buoyed weight per length of a pipe filled with and immersed in mud (DESIGN.md §3.2).
-            let steel = std::f64::consts::PI * el.props.outer_radius.powi(2)
-                - inner_area(&string, e);
+            let steel =
+                std::f64::consts::PI * el.props.outer_radius.powi(2) - inner_area(&string, e);
             let w = (el.props.mass - params.mud_density * steel) * params.gravity;
             string.scatter(e, &el.distributed_load([0.0, 0.0, w]), &mut weight);
         }
@@ -100,6 +100,15 @@ impl Model {
         }
     }
 
+    /// The force and torque the top drive exerts on the top node (r: 3, θ: 1, slope: 3), from
+    /// the top node's rows of M q̈ + F = R at (q, q̇, q̈).
+    pub fn top_reaction(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> [f64; NODE_DOFS] {
+        let n = self.dofs();
+        let (mut inertia, mut forces) = (vec![0.0; n], vec![0.0; n]);
+        self.evaluate(0.0, q, v, a, &mut inertia, &mut forces, None);
+        std::array::from_fn(|i| inertia[i] + forces[i])
+    }
+
     /// Kinetic, strain and gravitational potential energy at (q, q̇).
     pub fn energies(&self, q: &[f64], v: &[f64]) -> (f64, f64, f64) {
         let s = &self.string;
@@ -125,7 +134,7 @@ impl Dynamics for Model {
     }
 
     fn first_free(&self) -> usize {
-        NODE_DOFS
+        FIRST_FREE
     }
 
     fn pattern(&self) -> &SparsePattern {
@@ -139,8 +148,8 @@ impl Dynamics for Model {
         }
         q[3] += self.top.speed * h;
         v[3] = self.top.speed;
-        v[4..7].fill(0.0);
-        a[..NODE_DOFS].fill(0.0);
+        v[4..FIRST_FREE].fill(0.0);
+        a[..FIRST_FREE].fill(0.0);
     }
 
     fn evaluate(
@@ -182,7 +191,14 @@ impl Dynamics for Model {
             *f -= scale * (w + l);
         }
         for &(node, moment) in &self.nodal_moments {
-            add_moment(node, &(moment * scale), q, forces, tangent.as_mut(), self.pattern());
+            add_moment(
+                node,
+                &(moment * scale),
+                q,
+                forces,
+                tangent.as_mut(),
+                self.pattern(),
+            );
         }
     }
 
@@ -193,6 +209,7 @@ impl Dynamics for Model {
 
 /// A moment M on a node's cross-section does virtual work M·δφ with δφ = t × δt, so its
 /// generalized force on the slope a = r' is Q = M × a/|a|² (DESIGN.md §3.2, external load Q_o).
+/// The top node is clamped, so a moment there goes straight into the support and is skipped.
 fn add_moment(
     node: usize,
     m: &Vec3,
@@ -201,6 +218,9 @@ fn add_moment(
     tangent: Option<&mut Tangent<'_>>,
     pattern: &SparsePattern,
 ) {
+    if node == 0 {
+        return;
+    }
     let base = NODE_DOFS * node + 4;
     let a = Vec3::new(q[base], q[base + 1], q[base + 2]);
     let aa = a.norm_squared();
@@ -209,14 +229,11 @@ fn add_moment(
         forces[base + i] -= mxa[i] / aa;
     }
     let Some(t) = tangent else { return };
-    if base < NODE_DOFS {
-        return;
-    }
     // ∂Q/∂a = [M]× / |a|² − 2 (M × a) aᵀ / |a|⁴
     let dq = m.cross_matrix() / aa - mxa * a.transpose() * (2.0 / (aa * aa));
     for j in 0..3 {
         for i in 0..3 {
-            if let Some(p) = pattern.position(base + i - NODE_DOFS, base + j - NODE_DOFS) {
+            if let Some(p) = pattern.position(base + i - FIRST_FREE, base + j - FIRST_FREE) {
                 t.values[p] -= t.w * t.c_pos * dq[(i, j)];
             }
         }

@@ -2,7 +2,10 @@
 //! coordinate layout and the sparse pattern of the iteration matrix (DESIGN.md §3.2).
 //!
 //! Global coordinates are node-major, 7 per node (r, θ, r'), node 0 at the top. The top node is
-//! driven by the top drive, so its 7 coordinates are prescribed and the unknowns start at 7.
+//! driven by the top drive and clamped in direction; its slope is stored in the top path frame as
+//! (μ1, μ2, λ) with r' = μ1 N1 + μ2 N2 + λ T, so that the clamp prescribes μ1 = μ2 = 0 while the
+//! stretch λ stays free (a clamp fixes the direction of r', not its length). The prescribed
+//! coordinates are the first [`FIRST_FREE`]: r, θ, μ1, μ2 of the top node.
 
 use crate::beam::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, NODE_DOFS, SectionProps,
@@ -43,6 +46,9 @@ impl Default for Material {
     }
 }
 
+/// Number of prescribed coordinates (the top node's r, θ, μ1, μ2).
+pub const FIRST_FREE: usize = 6;
+
 /// Entry marking a prescribed row or column in [`DrillString`]'s element-to-matrix map.
 const PRESCRIBED: u32 = u32::MAX;
 
@@ -55,6 +61,8 @@ pub struct DrillString {
     /// Index into the section table of each element.
     pub element_section: Vec<usize>,
     pub sections: Vec<SectionSpec>,
+    /// Columns N1, N2, T of the top path frame: the top slope is this times (μ1, μ2, λ).
+    top_basis: nalgebra::Matrix3<f64>,
     pattern: SparsePattern,
     /// For each element, the value position of each (row, col) of its 14×14 matrix.
     positions: Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>,
@@ -105,8 +113,10 @@ impl DrillString {
                 node_md.push(md);
             }
         }
-        let (pattern, positions) = block_tridiagonal(elements.len());
+        let (pattern, positions) = chain_pattern(elements.len());
+        let top = path.at(node_md[0]);
         Ok(DrillString {
+            top_basis: nalgebra::Matrix3::from_columns(&[top.normal1, top.normal2, top.tangent]),
             elements,
             node_md,
             element_section,
@@ -138,6 +148,7 @@ impl DrillString {
             node[0..3].copy_from_slice(p.position.as_slice());
             node[4..7].copy_from_slice(p.tangent.as_slice());
         }
+        q[4..7].copy_from_slice(&[0.0, 0.0, 1.0]);
         q
     }
 
@@ -146,12 +157,21 @@ impl DrillString {
     pub fn gather(&self, e: usize, x: &[f64]) -> ElementVector {
         let mut out = [0.0; ELEMENT_DOFS];
         out.copy_from_slice(&x[NODE_DOFS * e..NODE_DOFS * e + ELEMENT_DOFS]);
+        if e == 0 {
+            let slope = self.top_basis * nalgebra::Vector3::new(out[4], out[5], out[6]);
+            out[4..7].copy_from_slice(slope.as_slice());
+        }
         out
     }
 
-    /// Adds an element vector into a global one.
+    /// Adds an element vector (forces conjugate to its coordinates) into a global one.
     #[inline]
     pub fn scatter(&self, e: usize, f: &ElementVector, out: &mut [f64]) {
+        let mut f = *f;
+        if e == 0 {
+            let local = self.top_basis.transpose() * nalgebra::Vector3::new(f[4], f[5], f[6]);
+            f[4..7].copy_from_slice(local.as_slice());
+        }
         for (o, v) in out[NODE_DOFS * e..NODE_DOFS * e + ELEMENT_DOFS]
             .iter_mut()
             .zip(f)
@@ -163,6 +183,12 @@ impl DrillString {
     /// Adds the free part of an element matrix into the iteration-matrix values.
     #[inline]
     pub fn scatter_matrix(&self, e: usize, k: &ElementMatrix, values: &mut [f64]) {
+        let mut k = *k;
+        if e == 0 {
+            let mut t = ElementMatrix::identity();
+            t.fixed_view_mut::<3, 3>(4, 4).copy_from(&self.top_basis);
+            k = t.transpose() * k * t;
+        }
         let pos = &self.positions[e];
         for j in 0..ELEMENT_DOFS {
             for i in 0..ELEMENT_DOFS {
@@ -183,18 +209,25 @@ impl DrillString {
     }
 }
 
-/// Pattern of a chain of `n_el` elements whose first node is prescribed: dense 7×7 blocks
-/// between neighbouring free nodes, and the element-to-value map.
-fn block_tridiagonal(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>) {
-    let n = NODE_DOFS * n_el;
-    let mut col_ptr = Vec::with_capacity(n + 1);
+/// Pattern of a chain of `n_el` elements over the free coordinates (global index minus
+/// [`FIRST_FREE`]), and each element's map from its 14×14 entries to value positions.
+fn chain_pattern(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>) {
+    let n = NODE_DOFS * (n_el + 1) - FIRST_FREE;
+    let mut columns = vec![Vec::new(); n];
+    for e in 0..n_el {
+        let free: Vec<usize> = (NODE_DOFS * e..NODE_DOFS * e + ELEMENT_DOFS)
+            .filter_map(|g| g.checked_sub(FIRST_FREE))
+            .collect();
+        for &c in &free {
+            columns[c].extend_from_slice(&free);
+        }
+    }
+    let mut col_ptr = vec![0];
     let mut row_idx = Vec::new();
-    col_ptr.push(0);
-    for c in 0..n {
-        let node = c / NODE_DOFS;
-        let first = node.saturating_sub(1);
-        let last = (node + 1).min(n_el - 1);
-        row_idx.extend(NODE_DOFS * first..NODE_DOFS * (last + 1));
+    for mut rows in columns {
+        rows.sort_unstable();
+        rows.dedup();
+        row_idx.extend(rows);
         col_ptr.push(row_idx.len());
     }
     let pattern = SparsePattern {
@@ -207,11 +240,9 @@ fn block_tridiagonal(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * EL
             let mut pos = [PRESCRIBED; ELEMENT_DOFS * ELEMENT_DOFS];
             for j in 0..ELEMENT_DOFS {
                 for i in 0..ELEMENT_DOFS {
-                    let (gi, gj) = (NODE_DOFS * e + i, NODE_DOFS * e + j);
-                    if gi >= NODE_DOFS && gj >= NODE_DOFS {
-                        let p = pattern
-                            .position(gi - NODE_DOFS, gj - NODE_DOFS)
-                            .expect("element entry in pattern");
+                    let free = |l: usize| (NODE_DOFS * e + l).checked_sub(FIRST_FREE);
+                    if let (Some(r), Some(c)) = (free(i), free(j)) {
+                        let p = pattern.position(r, c).expect("element entry in pattern");
                         pos[j * ELEMENT_DOFS + i] = p as u32;
                     }
                 }

@@ -28,8 +28,7 @@ pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionPr
     let ys = dotc(&b, &fr.n1) + dotc(&a, &fr.dn1);
     let yaw_rate = (x * ys - y * xs) / (x * x + y * y);
     let twist = u[6] + yaw_rate * z / n + dotc(&a, &fr.omega) / n;
-    S::cst(0.5)
-        * (S::cst(p.ea) * eps * eps + S::cst(p.ej) * kappa2 + S::cst(p.gj) * twist * twist)
+    S::cst(0.5) * (S::cst(p.ea) * eps * eps + S::cst(p.ej) * kappa2 + S::cst(p.gj) * twist * twist)
 }
 
 impl GaussPoint {
@@ -69,7 +68,9 @@ impl Element {
     pub fn strain_energy(&self, q: &ElementVector) -> f64 {
         self.gauss
             .iter()
-            .map(|g| g.w * strain_energy_density(&g.strain_state(q, self.le), &g.frame, &self.props))
+            .map(|g| {
+                g.w * strain_energy_density(&g.strain_state(q, self.le), &g.frame, &self.props)
+            })
             .sum()
     }
 

@@ -97,7 +97,9 @@ fn rotary_force(m: &Metric<f64>, dm: &[Metric<f64>; 3], v: &[f64; 4], vd: &[f64;
 }
 
 fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
-    (0..4).map(|p| (0..4).map(|r| v[p] * m[p][r] * v[r]).sum::<f64>()).sum()
+    (0..4)
+        .map(|p| (0..4).map(|r| v[p] * m[p][r] * v[r]).sum::<f64>())
+        .sum()
 }
 
 impl Element {

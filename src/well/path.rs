@@ -203,7 +203,11 @@ impl WellPath {
     pub fn project(&self, x: &Vec3) -> f64 {
         let line = |p: &PathPoint, upward: bool| {
             let along = (x - p.position).dot(&p.tangent);
-            p.md + if upward { along.min(0.0) } else { along.max(0.0) }
+            p.md + if upward {
+                along.min(0.0)
+            } else {
+                along.max(0.0)
+            }
         };
         let mut candidates = vec![line(&self.head, true), line(&self.tail, false)];
         candidates.extend(self.segments.iter().map(|s| s.closest_md(x)));

@@ -1,0 +1,67 @@
+//! Builders shared by the validation tests.
+#![allow(dead_code)]
+
+use drillstring::simulation::{Model, StringParams};
+use drillstring::string::{DrillString, Material, SectionSpec};
+use drillstring::well::{Station, Vec3, WellPath};
+
+/// A straight hole from the rig floor at inclination `inc_deg` and azimuth `azi_deg`.
+pub fn straight_path(inc_deg: f64, azi_deg: f64) -> WellPath {
+    WellPath::from_survey(&[
+        Station::from_degrees(0.0, inc_deg, azi_deg),
+        Station::from_degrees(10_000.0, inc_deg, azi_deg),
+    ])
+    .unwrap()
+}
+
+/// A uniform tube; mass and polar inertia from the steel density when not given.
+pub fn tube(od: f64, id: f64, length: f64, mass: Option<f64>) -> SectionSpec {
+    SectionSpec {
+        name: "pipe".into(),
+        od,
+        id,
+        length,
+        mass_per_length: mass,
+        inertia_per_length: None,
+    }
+}
+
+/// A model of one section hanging from the rig floor (top node at md 0), and its reference q.
+pub fn uniform_model(
+    path: &WellPath,
+    section: SectionSpec,
+    max_element_length: f64,
+    params: StringParams,
+) -> (Model, Vec<f64>) {
+    let length = section.length;
+    let string = DrillString::mesh(
+        &[section],
+        &Material::default(),
+        path,
+        length,
+        max_element_length,
+    )
+    .unwrap();
+    let q = string.reference_coordinates(path);
+    (Model::new(string, path, params), q)
+}
+
+/// No gravity, no damping.
+pub fn weightless() -> StringParams {
+    StringParams {
+        gravity: 0.0,
+        mud_density: 0.0,
+        rayleigh_alpha: 0.0,
+        rayleigh_beta: 0.0,
+    }
+}
+
+/// Position of node i.
+pub fn node_position(q: &[f64], i: usize) -> Vec3 {
+    Vec3::new(q[7 * i], q[7 * i + 1], q[7 * i + 2])
+}
+
+/// E J of a tube with E = 210 GPa.
+pub fn bending_stiffness(od: f64, id: f64) -> f64 {
+    210e9 * std::f64::consts::PI / 64.0 * (od.powi(4) - id.powi(4))
+}

@@ -83,6 +83,17 @@ struct Committed {
     forces: Vec<f64>,
 }
 
+impl Committed {
+    /// Copies another state of the same size without allocating.
+    fn copy_from(&mut self, other: &Committed) {
+        self.t = other.t;
+        self.q.copy_from_slice(&other.q);
+        self.v.copy_from_slice(&other.v);
+        self.a.copy_from_slice(&other.a);
+        self.forces.copy_from_slice(&other.forces);
+    }
+}
+
 /// HHT-α integrator holding the state of one model.
 pub struct Hht {
     pub params: HhtParams,
@@ -197,11 +208,11 @@ impl Hht {
         h_max: f64,
     ) -> Result<(), StepError> {
         let t_end = self.state.t + h;
-        self.snapshot.clone_from(&self.state);
+        self.snapshot.copy_from(&self.state);
         let n = ((h / h_max) - 1e-9).ceil().max(1.0) as usize;
         for _ in 0..n {
             if let Err(e) = self.step_halving(model, h / n as f64, 0) {
-                self.state.clone_from(&self.snapshot);
+                self.state.copy_from(&self.snapshot);
                 return Err(e);
             }
         }

@@ -1,0 +1,115 @@
+//! The step loop: no heap allocation once running, sub-step halving on Newton failure, and a
+//! clean failure that keeps the last good state.
+
+mod common;
+use common::*;
+use drillstring::simulation::{Simulation, StringParams};
+use drillstring::solver::{HhtParams, StepError};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+// SAFETY: forwards to the system allocator unchanged; only counts calls.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// A 1 km string hanging in a 30° hole, spun and fed from the top.
+fn running_simulation(params: HhtParams) -> Simulation {
+    let path = straight_path(30.0, 10.0);
+    let (model, q) = uniform_model(
+        &path,
+        tube(0.1492, 0.1274, 1000.0, Some(36.9)),
+        47.5,
+        StringParams::default(),
+    );
+    let mut sim = Simulation::at_rest(model, q, params, 1e-4).unwrap();
+    sim.model.top.speed = 6.0;
+    sim.model.top.feed = 0.01;
+    sim
+}
+
+#[test]
+fn step_loop_does_not_allocate() {
+    let mut sim = running_simulation(HhtParams::default());
+    // Warm up: the first factorizations size faer's numeric storage.
+    for _ in 0..50 {
+        sim.step(1e-4).unwrap();
+    }
+    let before = sim.hht.stats;
+    COUNTING.with(|c| c.set(true));
+    for _ in 0..500 {
+        sim.step(3e-4).unwrap(); // three internal steps each
+    }
+    COUNTING.with(|c| c.set(false));
+    let after = sim.hht.stats;
+    assert!(
+        after.factorizations > before.factorizations,
+        "a refactorization happened in the loop"
+    );
+    assert_eq!(
+        ALLOCATIONS.load(Ordering::Relaxed),
+        0,
+        "heap allocations in the step loop"
+    );
+}
+
+#[test]
+fn failing_step_is_halved_then_reported_with_state_kept() {
+    // Newton allowed two iterations and internal steps up to 50 ms: a 50 ms step fails, its
+    // halves (or quarters) succeed.
+    // Released from the unloaded reference, the inclined string sags: large, nonlinear motion.
+    let mut params = HhtParams {
+        max_iterations: 2,
+        ..HhtParams::default()
+    };
+    let path = straight_path(30.0, 10.0);
+    let (model, q) = uniform_model(
+        &path,
+        tube(0.1492, 0.1274, 1000.0, Some(36.9)),
+        47.5,
+        StringParams::default(),
+    );
+    let v = vec![0.0; q.len()];
+    let mut sim = Simulation::new(model, &q, &v, params, 0.05).unwrap();
+    let t0 = sim.time();
+    sim.step(0.05).unwrap();
+    eprintln!("{:?}", sim.hht.stats);
+    assert!(
+        sim.hht.stats.failed_steps > 0,
+        "the full step should have failed first"
+    );
+    assert!((sim.time() - (t0 + 0.05)).abs() < 1e-15);
+
+    // No halving allowed and one iteration: the step fails and nothing changes.
+    params.max_iterations = 1;
+    params.max_halvings = 0;
+    sim.hht.params = params;
+    let (t, q, v) = (sim.time(), sim.hht.q().to_vec(), sim.hht.v().to_vec());
+    match sim.step(0.05) {
+        Err(StepError::NoConvergence { .. }) => {}
+        other => panic!("expected a Newton failure, got {other:?}"),
+    }
+    assert_eq!(sim.time(), t);
+    assert_eq!(sim.hht.q(), &q[..]);
+    assert_eq!(sim.hht.v(), &v[..]);
+}

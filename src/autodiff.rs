@@ -19,6 +19,9 @@ pub trait Real:
     /// A constant (zero derivative).
     fn cst(v: f64) -> Self;
     fn sqrt(self) -> Self;
+    fn tanh(self) -> Self;
+    /// self^e for a constant exponent (self > 0).
+    fn powf(self, e: f64) -> Self;
     /// The plain value, all derivatives dropped.
     fn value(self) -> f64;
 }
@@ -31,6 +34,14 @@ impl Real for f64 {
     #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn tanh(self) -> Self {
+        f64::tanh(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f64) -> Self {
+        f64::powf(self, e)
     }
     #[inline(always)]
     fn value(self) -> f64 {
@@ -147,6 +158,16 @@ impl<T: Real, const N: usize> Real for Dual<T, N> {
         self.chain(s, T::cst(0.5) / s)
     }
     #[inline(always)]
+    fn tanh(self) -> Self {
+        let t = self.re.tanh();
+        self.chain(t, T::cst(1.0) - t * t)
+    }
+    #[inline(always)]
+    fn powf(self, e: f64) -> Self {
+        let p = self.re.powf(e - 1.0);
+        self.chain(p * self.re, T::cst(e) * p)
+    }
+    #[inline(always)]
     fn value(self) -> f64 {
         self.re.value()
     }
@@ -187,6 +208,17 @@ mod tests {
 
     fn f<S: Real>(x: &[S; 2]) -> S {
         x[0] * x[0] * x[1] / (x[1] + S::cst(2.0)).sqrt()
+    }
+
+    #[test]
+    fn tanh_and_powf_derivatives() {
+        let x = [0.7, 1.9];
+        let r = seed1(&x);
+        let y = r[0].tanh() * r[1].powf(1.5);
+        let h = 1e-6;
+        let g = |a: f64, b: f64| a.tanh() * b.powf(1.5);
+        assert!((y.eps[0] - (g(x[0] + h, x[1]) - g(x[0] - h, x[1])) / (2.0 * h)).abs() < 1e-8);
+        assert!((y.eps[1] - (g(x[0], x[1] + h) - g(x[0], x[1] - h)) / (2.0 * h)).abs() < 1e-8);
     }
 
     #[test]

@@ -1,9 +1,11 @@
 //! The planned well: survey stations → minimum-curvature trajectory with a rotation-minimizing
-//! frame (DESIGN.md §3.1), and (later) the hole sections along it.
+//! frame (DESIGN.md §3.1), and the hole sections along it (§3.3).
 
+mod hole;
 mod path;
 mod survey;
 
+pub use hole::{Hole, HoleSection, Shape, WallGap, closest_point_on_ellipse};
 pub use path::{PathPoint, WellPath};
 pub use survey::{Station, direction};
 

@@ -1,0 +1,150 @@
+//! Closest point on the elliptical wall: the global minimum for every centre inside the hole,
+//! against dense sampling of the boundary (DESIGN.md §3.3), and the gap derivatives against
+//! finite differences.
+
+use drillstring::well::{Shape, closest_point_on_ellipse};
+
+/// Minimum distance from c to the ellipse by sampling: `samples` points around the whole
+/// boundary, then as many again within ±2 spacings of the best one.
+fn dense_distance(a: f64, b: f64, c: [f64; 2], samples: usize) -> f64 {
+    let dist = |phi: f64| ((a * phi.cos() - c[0]).powi(2) + (b * phi.sin() - c[1]).powi(2)).sqrt();
+    let step = 2.0 * std::f64::consts::PI / samples as f64;
+    let best = (0..samples)
+        .map(|k| k as f64 * step)
+        .min_by(|x, y| dist(*x).total_cmp(&dist(*y)))
+        .unwrap();
+    (0..=samples)
+        .map(|k| dist(best - 2.0 * step + 4.0 * step * k as f64 / samples as f64))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn nearest_point_is_global_minimum_over_the_whole_interior() {
+    let b = 0.33736 / 2.0;
+    for ratio in [1.0, 1.34, 2.0, 3.0] {
+        let a = b * ratio;
+        let n = 30; // grid −n..=n in each axis: includes both axes and the origin
+        let mut checked = 0;
+        for i in -n..=n {
+            for j in -n..=n {
+                let c = [a * i as f64 / n as f64, b * j as f64 / n as f64];
+                if (c[0] / a).powi(2) + (c[1] / b).powi(2) >= 1.0 {
+                    continue;
+                }
+                let p = closest_point_on_ellipse(a, b, c);
+                let on = (p[0] / a).powi(2) + (p[1] / b).powi(2) - 1.0;
+                assert!(
+                    on.abs() < 1e-12,
+                    "a/b {ratio}, c {c:?}: off the ellipse by {on}"
+                );
+                let d = ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt();
+                // Refined sample spacing ≈ 1e-7 m of arc bounds the sampling error.
+                let dense = dense_distance(a, b, c, 8000);
+                assert!(
+                    d <= dense + 1e-12,
+                    "a/b {ratio}, c {c:?}: {d} > dense {dense}"
+                );
+                assert!(
+                    dense - d < 1e-7,
+                    "a/b {ratio}, c {c:?}: {d} vs dense {dense}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 2000);
+    }
+}
+
+/// The paper's iteration: Newton on f(φ) = ∂d²/∂φ from φ0 = atan2(y, x) (DESIGN.md §3.3).
+fn paper_newton(a: f64, b: f64, c: [f64; 2]) -> [f64; 2] {
+    let mut phi = c[1].atan2(c[0]);
+    for _ in 0..100 {
+        let (s, co) = phi.sin_cos();
+        let f = 2.0 * (b * b - a * a) * s * co + 2.0 * a * c[0] * s - 2.0 * b * c[1] * co;
+        let df = 2.0 * (b * b - a * a) * (co * co - s * s) + 2.0 * (a * c[0] * co + b * c[1] * s);
+        let step = f / df;
+        phi -= step;
+        if step.abs() < 0.01f64.to_radians() {
+            break;
+        }
+    }
+    [a * phi.cos(), b * phi.sin()]
+}
+
+/// A 333.4 mm stabilizer in the paper's 453 × 337.36 mm hole, centre at (50, 2) mm: it presses
+/// into the wall along the minor axis by 9.4 mm, which the paper's start misses.
+#[test]
+fn stabilizer_in_the_paper_ellipse_touches_the_minor_axis_wall() {
+    let (a, b, rp) = (0.453 / 2.0, 0.33736 / 2.0, 0.3334 / 2.0);
+    let c = [0.050, 0.002];
+    let shape = Shape::Ellipse {
+        a,
+        b,
+        orientation: 0.0,
+    };
+    let gap = shape.gap(c, rp);
+    let dense = rp - dense_distance(a, b, c, 200_000);
+    assert!(
+        (gap.penetration - dense).abs() < 1e-7,
+        "{} vs dense {dense}",
+        gap.penetration
+    );
+    assert!(
+        (gap.penetration - 0.0094).abs() < 5e-5,
+        "penetration {}",
+        gap.penetration
+    );
+    let p = paper_newton(a, b, c);
+    let paper = rp - ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt();
+    assert!(
+        paper < -0.009,
+        "the paper's iteration reports a gap of {} m",
+        -paper
+    );
+}
+
+#[test]
+fn gap_derivatives_match_finite_differences() {
+    let rp = 0.1;
+    let shapes = [
+        Shape::Circle { radius: 0.17 },
+        Shape::Ellipse {
+            a: 0.2265,
+            b: 0.16868,
+            orientation: 0.0,
+        },
+        Shape::Ellipse {
+            a: 0.3,
+            b: 0.1,
+            orientation: 0.0,
+        },
+    ];
+    for shape in shapes {
+        for c in [[0.05, 0.03], [-0.1, 0.06], [0.02, -0.09], [0.12, 0.01]] {
+            let g = shape.gap(c, rp);
+            let h = 1e-7;
+            for k in 0..2 {
+                let (mut cp, mut cm) = (c, c);
+                cp[k] += h;
+                cm[k] -= h;
+                let (gp, gm) = (shape.gap(cp, rp), shape.gap(cm, rp));
+                let dd = (gp.penetration - gm.penetration) / (2.0 * h);
+                assert!(
+                    (dd - g.normal[k]).abs() < 1e-6,
+                    "{shape:?} {c:?}: ∂δ/∂c{k} {dd} vs {}",
+                    g.normal[k]
+                );
+                // ∂n/∂c = ρ t tᵀ with t = (−n_y, n_x)
+                let t = [-g.normal[1], g.normal[0]];
+                for i in 0..2 {
+                    let dn = (gp.normal[i] - gm.normal[i]) / (2.0 * h);
+                    let exact = g.curvature_factor * t[i] * t[k];
+                    assert!(
+                        (dn - exact).abs() < 1e-5 * (1.0 + exact.abs()),
+                        "{shape:?} {c:?}: ∂n{i}/∂c{k} {dn} vs {exact}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -5,6 +5,8 @@
 
 pub mod autodiff;
 pub mod beam;
+pub mod bit;
+pub mod contact;
 pub mod simulation;
 pub mod solver;
 pub mod string;

@@ -1,9 +1,13 @@
-//! The system: the meshed string with gravity, nodal loads, Rayleigh damping and the driven top
-//! node, its static equilibrium and `step(h)` with internal sub-steps.
+//! The system: the meshed string with gravity, nodal loads, Rayleigh damping, wall contact, the
+//! bit and the driven top node; its static equilibrium, `step(h)` with internal sub-steps, and
+//! the outputs (DESIGN.md §2, §3).
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
+use crate::bit::{BitLaw, BitLoad, BitState};
+use crate::contact::{ContactParams, WallContact};
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepError, Tangent};
 use crate::string::{DrillString, FIRST_FREE};
+use crate::well::Hole;
 use crate::well::{Vec3, WellPath};
 
 /// Standard gravity (m/s²).
@@ -51,10 +55,21 @@ pub struct Model {
     pub nodal_loads: Vec<f64>,
     /// Moments (N·m, global vector) applied at nodes through their slope.
     pub nodal_moments: Vec<(usize, Vec3)>,
+    /// Wall contact along the string, if there is a hole.
+    pub contact: Option<WallContact>,
+    /// The bit–rock law acting on the last node, if drilling.
+    pub bit: Option<Box<dyn BitLaw>>,
+    /// Static weight on bit W0 (N) for the bit law.
+    pub wob_setpoint: f64,
+    /// The bit's last load.
+    pub bit_load: BitLoad,
+    path: WellPath,
     weight: Vec<f64>,
     damping: Vec<ElementMatrix>,
     load_scale: f64,
     top_axis: [f64; 3],
+    /// Hole axis at the bit, tracked each step.
+    bit_axis: Vec3,
 }
 
 impl Model {
@@ -69,19 +84,93 @@ impl Model {
             string.scatter(e, &el.distributed_load([0.0, 0.0, w]), &mut weight);
         }
         let t = path.at(string.node_md[0]).tangent;
+        let bit_axis = path.at(*string.node_md.last().unwrap_or(&0.0)).tangent;
         Model {
             damping: vec![ElementMatrix::zeros(); string.elements.len()],
             nodal_loads: vec![0.0; n],
             nodal_moments: Vec::new(),
+            contact: None,
+            bit: None,
+            wob_setpoint: 0.0,
+            bit_load: BitLoad {
+                wob: 0.0,
+                tob: 0.0,
+                dwob_dangle: 0.0,
+                dtob_dangle: 0.0,
+                dtob_dspin: 0.0,
+            },
+            path: path.clone(),
             weight,
             load_scale: 1.0,
             top_axis: [t.x, t.y, t.z],
+            bit_axis,
             top: TopDrive {
                 speed: 0.0,
                 feed: 0.0,
             },
             params,
             string,
+        }
+    }
+
+    /// Adds wall contact with the hole.
+    pub fn with_contact(mut self, hole: Hole, params: ContactParams) -> Self {
+        self.contact = Some(WallContact::new(&self.string, hole, params));
+        self
+    }
+
+    /// Puts the bit on bottom with a bit–rock law and a WOB setpoint W0.
+    pub fn with_bit(mut self, law: Box<dyn BitLaw>, wob_setpoint: f64) -> Self {
+        self.bit = Some(law);
+        self.wob_setpoint = wob_setpoint;
+        self
+    }
+
+    pub fn path(&self) -> &WellPath {
+        &self.path
+    }
+
+    /// Index of the first coordinate of the bit node.
+    pub fn bit_node(&self) -> usize {
+        NODE_DOFS * (self.string.nodes() - 1)
+    }
+
+    /// Hole axis at the top and at the bit.
+    pub fn axes(&self) -> (Vec3, Vec3) {
+        (Vec3::from(self.top_axis), self.bit_axis)
+    }
+
+    /// The bit's load at (q, q̇), adding it as an external force and its Jacobian if asked.
+    fn add_bit_load(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        forces: &mut [f64],
+        tangent: Option<&mut Tangent<'_>>,
+    ) {
+        let Some(law) = &self.bit else { return };
+        let b = self.bit_node();
+        let load = law.load(&BitState {
+            angle: q[b + 3],
+            spin: v[b + 3],
+            wob_setpoint: self.wob_setpoint * self.load_scale,
+        });
+        self.bit_load = load;
+        // The rock pushes up the hole axis and resists the rotation: external −F_WOB T, −T_TOB.
+        for i in 0..3 {
+            forces[b + i] += load.wob * self.bit_axis[i];
+        }
+        forces[b + 3] += load.tob;
+        let Some(t) = tangent else { return };
+        let ff = FIRST_FREE;
+        let pattern = self.string.pattern();
+        for i in 0..3 {
+            if let Some(p) = pattern.position(b + i - ff, b + 3 - ff) {
+                t.values[p] += t.w * t.c_pos * load.dwob_dangle * self.bit_axis[i];
+            }
+        }
+        if let Some(p) = pattern.position(b + 3 - ff, b + 3 - ff) {
+            t.values[p] += t.w * (t.c_pos * load.dtob_dangle + t.c_vel * load.dtob_dspin);
         }
     }
 
@@ -200,6 +289,25 @@ impl Dynamics for Model {
                 self.pattern(),
             );
         }
+        if let Some(contact) = &mut self.contact {
+            let jac = tangent
+                .as_mut()
+                .map(|t| (&mut *t.values, t.w * t.c_vel, t.w * t.c_pos));
+            contact.add_loads(&self.string, q, v, forces, jac);
+        }
+        self.add_bit_load(q, v, forces, tangent.as_mut());
+    }
+
+    fn begin_step(&mut self, q: &[f64]) {
+        if let Some(contact) = &mut self.contact {
+            contact.update_geometry(&self.string, &self.path, q);
+        }
+        let b = self.bit_node();
+        let md = self.path.project_near(
+            &Vec3::new(q[b], q[b + 1], q[b + 2]),
+            *self.string.node_md.last().unwrap_or(&0.0),
+        );
+        self.bit_axis = self.path.at(md).tangent;
     }
 
     fn set_load_scale(&mut self, scale: f64) {
@@ -268,13 +376,26 @@ impl Simulation {
 
     /// Starts at rest in static equilibrium under the model's loads, from the configuration q.
     pub fn at_rest(
-        mut model: Model,
-        mut q: Vec<f64>,
+        model: Model,
+        q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
     ) -> Result<Self, String> {
-        solver::solve_statics(&mut model, 0.0, &mut q, 0.25).map_err(|e| e.to_string())?;
         let v = vec![0.0; q.len()];
+        Simulation::steady(model, q, v, params, internal_step)
+    }
+
+    /// Starts in the equilibrium of motion with the velocity field `v` (e.g. steady rotation at
+    /// the top-drive speed and feed), from the configuration q; damping is frozen there.
+    pub fn steady(
+        mut model: Model,
+        mut q: Vec<f64>,
+        v: Vec<f64>,
+        params: HhtParams,
+        internal_step: f64,
+    ) -> Result<Self, String> {
+        model.freeze_damping(&q);
+        solver::solve_statics(&mut model, 0.0, &mut q, &v, 0.25).map_err(|e| e.to_string())?;
         Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
     }
 

@@ -23,7 +23,8 @@ fn cantilever_tip_deflection() {
                 model.nodal_loads[7 * tip + k] = force * dir[k];
             }
             let q0 = q.clone();
-            solve_statics(&mut model, 0.0, &mut q, 1.0).unwrap();
+            let rest = vec![0.0; q.len()];
+            solve_statics(&mut model, 0.0, &mut q, &rest, 1.0).unwrap();
             let defl = (node_position(&q, tip) - node_position(&q0, tip)).dot(&dir);
             let exact = force * l.powi(3) / (3.0 * ei);
             let err = (defl - exact).abs() / exact;
@@ -57,7 +58,8 @@ fn pure_bending_arc() {
         model
             .nodal_moments
             .push((tip, f.normal2 * (std::f64::consts::PI * ej / (3.0 * l))));
-        solve_statics(&mut model, 0.0, &mut q, 0.1).unwrap();
+        let rest = vec![0.0; q.len()];
+        solve_statics(&mut model, 0.0, &mut q, &rest, 0.1).unwrap();
         errors.push((node_position(&q, tip) - exact).norm() / l);
     }
     eprintln!(
@@ -87,7 +89,8 @@ fn hanging_string_stretch_and_hook_load() {
     let (mut model, mut q) = uniform_model(&path, tube(od, id, l, Some(mass)), 47.5, params);
     let tip = model.string.nodes() - 1;
     let q0 = q.clone();
-    solve_statics(&mut model, 0.0, &mut q, 0.25).unwrap();
+    let rest = vec![0.0; q.len()];
+    solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();
     let area = std::f64::consts::PI / 4.0 * (od * od - id * id);
     let w = mass * params.gravity;
     let stretch = node_position(&q, tip).z - node_position(&q0, tip).z;

@@ -87,3 +87,24 @@ fn stations_match_the_ratio_factor_formula() {
         assert!((q.tangent - t2).norm() < 1e-12);
     }
 }
+
+#[test]
+fn local_projection_agrees_with_the_global_one() {
+    let path = WellPath::from_survey(&[
+        Station::from_degrees(0.0, 0.0, 0.0),
+        Station::from_degrees(900.0, 12.0, 35.0),
+        Station::from_degrees(2000.0, 40.0, 80.0),
+    ])
+    .unwrap();
+    for k in 0..50 {
+        let md = 40.0 * k as f64;
+        let p = path.at(md);
+        let x = p.position + p.normal1 * 0.08 - p.normal2 * 0.05;
+        let near = path.project_near(&x, md + 3.0);
+        assert!(
+            (near - path.project(&x)).abs() < 1e-8,
+            "md {md}: {near} vs {}",
+            path.project(&x)
+        );
+    }
+}

@@ -141,6 +141,7 @@ impl Hht {
             lu_h: f64::NAN,
             stats: StepStats::default(),
         };
+        model.begin_step(&hht.state.q);
         // I is linear in q̈: one solve with the mass matrix gives the consistent accelerations.
         hht.values.fill(0.0);
         let s = &mut hht.state;
@@ -241,6 +242,7 @@ impl Hht {
         let ff = model.first_free();
         let (t0, t1) = (self.state.t, self.state.t + h);
         let (bh2, gh) = (p.beta * h * h, p.gamma * h);
+        model.begin_step(&self.state.q);
         // Predictor: a_{n+1} = a_n, q and q̇ from the Newmark relations.
         {
             let (s, tr) = (&self.state, &mut self.trial);

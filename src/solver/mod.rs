@@ -47,6 +47,9 @@ pub trait Dynamics {
         forces: &mut [f64],
         tangent: Option<Tangent<'_>>,
     );
+    /// Called with the committed coordinates before each step (and each statics iteration):
+    /// the model may update geometry it holds fixed during the step's iteration.
+    fn begin_step(&mut self, q: &[f64]);
     /// Scales the external loads (statics load stepping); 1 is the full load.
     fn set_load_scale(&mut self, scale: f64);
 }

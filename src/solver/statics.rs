@@ -1,4 +1,6 @@
-//! Static equilibrium F(q) = 0 by Newton with adaptive load stepping (DESIGN.md §3.5).
+//! Static (or steady-motion) equilibrium I(q, q̇, 0) + F(q, q̇) = 0 for a given velocity field, by
+//! Newton with adaptive load stepping (DESIGN.md §3.5). With q̇ = 0 it is the static equilibrium;
+//! with the velocity of steady rotation and feed it is the steady drilling state.
 
 use super::{Dynamics, SparseLu, Tangent};
 
@@ -12,13 +14,14 @@ impl std::fmt::Display for StaticsError {
     }
 }
 
-/// Solves the static equilibrium of `model` at time t, starting from (and writing to) `q`.
-/// The external loads are ramped from 0 to 1; an increment whose Newton iteration fails is
-/// halved. Velocities and accelerations are zero. Returns the number of Newton iterations.
+/// Solves the equilibrium of `model` at time t moving with velocities `v` (no acceleration),
+/// starting from (and writing to) `q`. The external loads are ramped from 0 to 1; an increment
+/// whose Newton iteration fails is cut. Returns the number of Newton iterations.
 pub fn solve_statics(
     model: &mut dyn Dynamics,
     t: f64,
     q: &mut [f64],
+    v: &[f64],
     first_increment: f64,
 ) -> Result<usize, StaticsError> {
     let n = model.dofs();
@@ -39,11 +42,12 @@ pub fn solve_statics(
         let mut converged = false;
         for _ in 0..40 {
             total += 1;
+            model.begin_step(q);
             values.fill(0.0);
             model.evaluate(
                 t,
                 q,
-                &zeros,
+                v,
                 &zeros,
                 &mut inertia,
                 &mut forces,
@@ -56,7 +60,7 @@ pub fn solve_statics(
                 }),
             );
             for (k, r) in rhs.iter_mut().enumerate() {
-                *r = -forces[ff + k];
+                *r = -(inertia[ff + k] + forces[ff + k]);
             }
             if rhs.iter().any(|x| !x.is_finite()) || lu.factor(&values).is_err() {
                 break;

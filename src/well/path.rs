@@ -199,6 +199,22 @@ impl WellPath {
         self.segments[i.min(self.segments.len() - 1)].at(md)
     }
 
+    /// Measured depth of the path point nearest to `x`, by fixed-point steps from `hint`
+    /// (md ← md + (x − p(md))·T(md)): for a point near the path and a hint within a few
+    /// metres, as for contact points tracked from step to step. No allocation.
+    pub fn project_near(&self, x: &Vec3, hint: f64) -> f64 {
+        let mut md = hint;
+        for _ in 0..8 {
+            let p = self.at(md);
+            let step = (x - p.position).dot(&p.tangent);
+            md += step;
+            if step.abs() < 1e-10 {
+                break;
+            }
+        }
+        md
+    }
+
     /// Measured depth of the path point nearest to `x` (global minimum over the whole path).
     pub fn project(&self, x: &Vec3) -> f64 {
         let line = |p: &PathPoint, upward: bool| {

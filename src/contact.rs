@@ -1,0 +1,310 @@
+//! Pipe–wall contact at points along the elements: Hertz force with damping, tanh-smoothed
+//! Coulomb friction and its torque about the pipe axis (DESIGN.md §3.3, paper Eqs. 16–22).
+//!
+//! The hole cross-section under each contact point (its measured depth, path frame and shape) is
+//! tracked at the start of every step and held during the step's Newton iteration, so the force
+//! is a smooth function of the element coordinates whose exact Jacobian is taken with dual numbers.
+
+use crate::autodiff::{Dual, Real, dot};
+use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, SLOTS, THETA, hermite};
+use crate::string::DrillString;
+use crate::well::{Hole, Shape, Vec3, WellPath};
+
+/// Contact and friction constants (paper values as defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactParams {
+    /// Hertz stiffness k (N/m^e).
+    pub stiffness: f64,
+    /// Hertz exponent e.
+    pub exponent: f64,
+    /// Contact damping c (N·s/m).
+    pub damping: f64,
+    /// Coulomb friction coefficient μ.
+    pub friction: f64,
+    /// Slip velocity v_s of the tanh regularization (m/s).
+    pub slip_velocity: f64,
+    /// Contact points per element, evenly spaced, the element's lower node included.
+    pub points_per_element: usize,
+}
+
+impl Default for ContactParams {
+    fn default() -> Self {
+        ContactParams {
+            stiffness: 5e6,
+            exponent: 1.5,
+            damping: 1e3,
+            friction: 0.2,
+            slip_velocity: 0.01,
+            points_per_element: 4,
+        }
+    }
+}
+
+/// What one contact point carried in the last evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactState {
+    pub md: f64,
+    pub penetration: f64,
+    pub normal_force: f64,
+    pub friction_force: f64,
+}
+
+/// A contact point: where on which element, and the hole geometry under it for this step.
+#[derive(Clone, Debug)]
+struct Point {
+    element: usize,
+    s: [f64; 4],
+    lin: [f64; 2],
+    md: f64,
+    section: Option<Section>,
+}
+
+/// The hole cross-section frozen for one step.
+#[derive(Clone, Copy, Debug)]
+struct Section {
+    shape: Shape,
+    origin: Vec3,
+    e1: Vec3,
+    e2: Vec3,
+    axis: Vec3,
+}
+
+/// All contact points of a string in a hole.
+#[derive(Clone, Debug)]
+pub struct WallContact {
+    pub params: ContactParams,
+    hole: Hole,
+    points: Vec<Point>,
+    states: Vec<ContactState>,
+}
+
+impl WallContact {
+    pub fn new(string: &DrillString, hole: Hole, params: ContactParams) -> Self {
+        let n = params.points_per_element.max(1);
+        let mut points = Vec::new();
+        for (e, el) in string.elements.iter().enumerate() {
+            let first = if e == 0 { 0 } else { 1 };
+            for k in first..=n {
+                let xi = -1.0 + 2.0 * k as f64 / n as f64;
+                let (s, _, _) = hermite(xi, el.le);
+                points.push(Point {
+                    element: e,
+                    s,
+                    lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+                    md: string.node_md[e] + (1.0 + xi) * el.le / 2.0,
+                    section: None,
+                });
+            }
+        }
+        let states = vec![ContactState::default(); points.len()];
+        WallContact {
+            params,
+            hole,
+            points,
+            states,
+        }
+    }
+
+    pub fn hole(&self) -> &Hole {
+        &self.hole
+    }
+
+    /// Per contact point, what it carried in the last evaluation.
+    pub fn states(&self) -> &[ContactState] {
+        &self.states
+    }
+
+    /// Tracks each point's measured depth and the hole section under it (start of a step).
+    pub fn update_geometry(&mut self, string: &DrillString, path: &WellPath, q: &[f64]) {
+        for p in &mut self.points {
+            let qe = string.gather(p.element, q);
+            let r = Vec3::from(centre(&p.s, &qe));
+            p.md = path.project_near(&r, p.md);
+            p.section = self.hole.section_at(p.md).map(|sec| {
+                let frame = path.at(p.md);
+                let (e1, e2) = sec.shape.axes(&frame);
+                Section {
+                    shape: sec.shape,
+                    origin: frame.position,
+                    e1,
+                    e2,
+                    axis: frame.tangent,
+                }
+            });
+        }
+    }
+
+    /// Adds the contact loads as external forces (subtracted from `forces`) and, if asked, their
+    /// Jacobian −w (c_vel ∂Q/∂q̇ + c_pos ∂Q/∂q) to the iteration matrix.
+    pub fn add_loads(
+        &mut self,
+        string: &DrillString,
+        q: &[f64],
+        v: &[f64],
+        forces: &mut [f64],
+        mut tangent: Option<(&mut [f64], f64, f64)>,
+    ) {
+        let par = self.params;
+        for (p, state) in self.points.iter().zip(self.states.iter_mut()) {
+            *state = ContactState {
+                md: p.md,
+                ..ContactState::default()
+            };
+            let Some(sec) = &p.section else { continue };
+            let el = &string.elements[p.element];
+            let rp = el.props.outer_radius;
+            let qe = string.gather(p.element, q);
+            let r = Vec3::from(centre(&p.s, &qe));
+            let d = r - sec.origin;
+            let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
+            let inscribed = match sec.shape {
+                Shape::Circle { radius } => radius,
+                Shape::Ellipse { b, .. } => b,
+            };
+            if (c[0] * c[0] + c[1] * c[1]).sqrt() + rp < inscribed {
+                continue;
+            }
+            let gap = sec.shape.gap(c, rp);
+            state.penetration = gap.penetration;
+            if gap.penetration <= 0.0 {
+                continue;
+            }
+            let ve = string.gather(p.element, v);
+            let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
+            let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
+            // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
+            let vel = centre(&p.s, &ve);
+            let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
+            let x: [Dual<f64, 7>; 7] =
+                crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
+            let du = [x[0], x[1], x[2]];
+            let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
+            let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
+                Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
+            });
+            let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
+            let Some((force, torque)) =
+                contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, &par)
+            else {
+                continue;
+            };
+            state.normal_force = -dot(&force, &normal).re;
+            state.friction_force = (0..3)
+                .map(|i| {
+                    (force[i] + normal[i] * Dual::cst(state.normal_force))
+                        .re
+                        .powi(2)
+                })
+                .sum::<f64>()
+                .sqrt();
+            let mut fe = [0.0; ELEMENT_DOFS];
+            for (k, &slot) in SLOTS.iter().enumerate() {
+                for i in 0..3 {
+                    fe[slot + i] = -p.s[k] * force[i].re;
+                }
+            }
+            for m in 0..2 {
+                fe[THETA[m]] = -p.lin[m] * torque.re;
+            }
+            string.scatter(p.element, &fe, forces);
+            if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
+                let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
+                string.scatter_matrix(p.element, &k, values);
+            }
+        }
+    }
+}
+
+/// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇).
+fn load_jacobian(
+    p: &Point,
+    force: &[Dual<f64, 7>; 3],
+    torque: &Dual<f64, 7>,
+    c_vel: f64,
+    c_pos: f64,
+) -> ElementMatrix {
+    // Rows: the 3 force components and the torque; columns: ∂/∂(r, ṙ, θ̇).
+    let row = |i: usize| if i < 3 { force[i].eps } else { torque.eps };
+    let row_weight = |dof: usize| -> Option<(usize, f64)> {
+        if let Some(k) = SLOTS.iter().position(|&s| dof >= s && dof < s + 3) {
+            return Some((dof - SLOTS[k], p.s[k]));
+        }
+        THETA.iter().position(|&t| t == dof).map(|m| (3, p.lin[m]))
+    };
+    let mut k = ElementMatrix::zeros();
+    for a in 0..ELEMENT_DOFS {
+        let Some((i, wa)) = row_weight(a) else {
+            continue;
+        };
+        let g = row(i);
+        for b in 0..ELEMENT_DOFS {
+            let Some((j, wb)) = row_weight(b) else {
+                continue;
+            };
+            // Column b is a position slot (j < 3) feeding r and ṙ, or a θ slot feeding θ̇.
+            let d = if j < 3 {
+                c_pos * g[j] + c_vel * g[3 + j]
+            } else {
+                c_vel * g[6]
+            };
+            k[(a, b)] = -wa * wb * d;
+        }
+    }
+    k
+}
+
+/// Σ du_i c_i: a linear form in the position duals.
+fn lin3(du: &[Dual<f64, 7>; 3], c: &Vec3) -> Dual<f64, 7> {
+    du[0] * Dual::cst(c.x) + du[1] * Dual::cst(c.y) + du[2] * Dual::cst(c.z)
+}
+
+/// The pipe centre Σ S_k r_k at a contact point.
+fn centre(s: &[f64; 4], qe: &ElementVector) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for (k, &slot) in SLOTS.iter().enumerate() {
+        for i in 0..3 {
+            r[i] += s[k] * qe[slot + i];
+        }
+    }
+    r
+}
+
+/// The wall's force on the pipe centre and its torque about the pipe axis (DESIGN.md §3.3):
+/// F_n = k δ^e + c δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε) v_s/|v_s| with
+/// the contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n); torque r_p (n × F_f)·T.
+pub fn contact_load<S: Real>(
+    delta: S,
+    n: &[S; 3],
+    vel: &[S; 3],
+    spin: S,
+    axis: &[f64; 3],
+    rp: f64,
+    p: &ContactParams,
+) -> Option<([S; 3], S)> {
+    let ddot = dot(n, vel);
+    let normal = S::cst(p.stiffness) * delta.powf(p.exponent) + S::cst(p.damping) * ddot;
+    if normal.value() <= 0.0 {
+        return None;
+    }
+    let t = axis.map(S::cst);
+    let txn = [
+        t[1] * n[2] - t[2] * n[1],
+        t[2] * n[0] - t[0] * n[2],
+        t[0] * n[1] - t[1] * n[0],
+    ];
+    let slip: [S; 3] = std::array::from_fn(|i| vel[i] - n[i] * ddot + txn[i] * spin * S::cst(rp));
+    let x2 = dot(&slip, &slip);
+    let eps = p.slip_velocity;
+    // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
+    let g = if x2.value() < (1e-4 * eps).powi(2) {
+        (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
+    } else {
+        let x = x2.sqrt();
+        (x / S::cst(eps)).tanh() / x
+    };
+    let scale = -S::cst(p.friction) * normal * g;
+    let friction: [S; 3] = slip.map(|v| v * scale);
+    let force = std::array::from_fn(|i| friction[i] - n[i] * normal);
+    let torque = S::cst(rp) * dot(&friction, &txn);
+    Some((force, torque))
+}

@@ -25,6 +25,11 @@ pub struct BitLoad {
 /// A bit–rock interaction law.
 pub trait BitLaw: Send + std::fmt::Debug {
     fn load(&self, state: &BitState) -> BitLoad;
+    /// The load averaged over a revolution at the state's spin rate: what steady drilling
+    /// carries (the start state), without the angle-periodic part.
+    fn mean_load(&self, state: &BitState) -> BitLoad {
+        self.load(state)
+    }
 }
 
 /// The paper's law after Khulief et al.
@@ -70,6 +75,16 @@ impl BitLaw for PaperBit {
             dwob_dangle,
             dtob_dangle: self.mu * f * dwob_dangle,
             dtob_dspin: self.mu * df * wob,
+        }
+    }
+
+    /// sin θ averages to zero over a revolution: F_WOB = W0 + k_f x0.
+    fn mean_load(&self, s: &BitState) -> BitLoad {
+        let quarter = self.load(&BitState { angle: 0.0, ..*s });
+        BitLoad {
+            dwob_dangle: 0.0,
+            dtob_dangle: 0.0,
+            ..quarter
         }
     }
 }

@@ -157,13 +157,6 @@ impl WallContact {
             let r = Vec3::from(centre(&p.s, &qe));
             let d = r - sec.origin;
             let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
-            let inscribed = match sec.shape {
-                Shape::Circle { radius } => radius,
-                Shape::Ellipse { b, .. } => b,
-            };
-            if (c[0] * c[0] + c[1] * c[1]).sqrt() + rp < inscribed {
-                continue;
-            }
             let gap = sec.shape.gap(c, rp);
             state.penetration = gap.penetration;
             if gap.penetration <= 0.0 {

@@ -6,6 +6,7 @@
 pub mod autodiff;
 pub mod beam;
 pub mod bit;
+pub mod config;
 pub mod contact;
 pub mod simulation;
 pub mod solver;

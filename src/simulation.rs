@@ -3,12 +3,12 @@
 //! the outputs (DESIGN.md §2, §3).
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
-use crate::bit::{BitLaw, BitLoad, BitState};
+use crate::bit::{BitLaw, BitLoad, BitState, PaperBit};
+use crate::config::Scenario;
 use crate::contact::{ContactParams, WallContact};
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepError, Tangent};
-use crate::string::{DrillString, FIRST_FREE};
-use crate::well::Hole;
-use crate::well::{Vec3, WellPath};
+use crate::string::{DrillString, FIRST_FREE, Material, SectionSpec};
+use crate::well::{Hole, HoleSection, Shape, Station, Vec3, WellPath};
 
 /// Standard gravity (m/s²).
 pub const GRAVITY: f64 = 9.80665;
@@ -63,6 +63,10 @@ pub struct Model {
     pub wob_setpoint: f64,
     /// The bit's last load.
     pub bit_load: BitLoad,
+    /// Use the revolution-averaged bit load (the steady-drilling start state).
+    pub mean_bit_load: bool,
+    /// Bit rotation angle at the start: the bit law sees the rotation since the start.
+    pub bit_angle0: f64,
     path: WellPath,
     weight: Vec<f64>,
     damping: Vec<ElementMatrix>,
@@ -77,10 +81,7 @@ impl Model {
         let n = string.dofs();
         let mut weight = vec![0.0; n];
         for (e, el) in string.elements.iter().enumerate() {
-            // Buoyed weight per length of a pipe filled with and immersed in mud (DESIGN.md §3.2).
-            let steel =
-                std::f64::consts::PI * el.props.outer_radius.powi(2) - inner_area(&string, e);
-            let w = (el.props.mass - params.mud_density * steel) * params.gravity;
+            let w = buoyed_weight(&string, e, &params);
             string.scatter(e, &el.distributed_load([0.0, 0.0, w]), &mut weight);
         }
         let t = path.at(string.node_md[0]).tangent;
@@ -99,6 +100,8 @@ impl Model {
                 dtob_dangle: 0.0,
                 dtob_dspin: 0.0,
             },
+            mean_bit_load: false,
+            bit_angle0: 0.0,
             path: path.clone(),
             weight,
             load_scale: 1.0,
@@ -150,11 +153,25 @@ impl Model {
     ) {
         let Some(law) = &self.bit else { return };
         let b = self.bit_node();
-        let load = law.load(&BitState {
-            angle: q[b + 3],
+        let state = BitState {
+            angle: q[b + 3] - self.bit_angle0,
             spin: v[b + 3],
-            wob_setpoint: self.wob_setpoint * self.load_scale,
-        });
+            wob_setpoint: self.wob_setpoint,
+        };
+        let full = if self.mean_bit_load {
+            law.mean_load(&state)
+        } else {
+            law.load(&state)
+        };
+        // Statics ramps every external load together, the bit's with the weight.
+        let k = self.load_scale;
+        let load = BitLoad {
+            wob: k * full.wob,
+            tob: k * full.tob,
+            dwob_dangle: k * full.dwob_dangle,
+            dtob_dangle: k * full.dtob_dangle,
+            dtob_dspin: k * full.dtob_dspin,
+        };
         self.bit_load = load;
         // The rock pushes up the hole axis and resists the rotation: external −F_WOB T, −T_TOB.
         for i in 0..3 {
@@ -212,9 +229,12 @@ impl Model {
     }
 }
 
-fn inner_area(string: &DrillString, e: usize) -> f64 {
+/// Buoyed weight per length of element e, a pipe filled with and immersed in mud (DESIGN.md §3.2).
+fn buoyed_weight(string: &DrillString, e: usize, params: &StringParams) -> f64 {
+    let el = &string.elements[e];
     let id = string.sections[string.element_section[e]].id;
-    std::f64::consts::PI * id * id / 4.0
+    let steel = std::f64::consts::PI * (el.props.outer_radius.powi(2) - id * id / 4.0);
+    (el.props.mass - params.mud_density * steel) * params.gravity
 }
 
 impl Dynamics for Model {
@@ -348,6 +368,210 @@ fn add_moment(
     }
 }
 
+/// The operator's commands (DESIGN.md §2 inputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// Top-drive angular speed (rad/s).
+    pub top_drive_speed: f64,
+    /// Static weight on bit W0 (N).
+    pub wob_setpoint: f64,
+    /// Downward feed velocity of the string top (m/s).
+    pub block_velocity: f64,
+}
+
+impl Default for Inputs {
+    /// 60 rpm, 100 kN, 3.5 mm/s (DESIGN.md §2).
+    fn default() -> Self {
+        Inputs {
+            top_drive_speed: 2.0 * std::f64::consts::PI,
+            wob_setpoint: 1e5,
+            block_velocity: 0.0035,
+        }
+    }
+}
+
+/// The observable state (DESIGN.md §2 outputs), SI.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub bit_depth: f64,
+    pub bit_axial_velocity: f64,
+    pub bit_rotation_angle: f64,
+    pub bit_angular_velocity: f64,
+    pub bit_north: f64,
+    pub bit_east: f64,
+    pub bit_tvd: f64,
+    pub weight_on_bit: f64,
+    pub torque_on_bit: f64,
+    pub surface_torque: f64,
+    pub hook_load: f64,
+    pub max_contact_force: f64,
+}
+
+impl Model {
+    /// The model of a scenario (string along the well, hole, contact, bit) and its stress-free
+    /// reference coordinates.
+    pub fn from_scenario(sc: &Scenario) -> Result<(Model, Vec<f64>), String> {
+        let stations: Vec<Station> = sc
+            .stations()
+            .iter()
+            .map(|s| Station::from_degrees(s.md, s.inc_deg, s.azi_deg))
+            .collect();
+        let path = WellPath::from_survey(&stations).map_err(|e| e.to_string())?;
+        let sections: Vec<SectionSpec> = sc
+            .string
+            .iter()
+            .map(|s| SectionSpec {
+                name: s.name.clone(),
+                od: s.od,
+                id: s.id,
+                length: s.length,
+                mass_per_length: s.mass_per_length,
+                inertia_per_length: s.inertia_per_length,
+            })
+            .collect();
+        let material = Material {
+            youngs_modulus: sc.material.youngs_modulus,
+            poisson_ratio: sc.material.poisson_ratio,
+            density: sc.material.density,
+        };
+        let string = DrillString::mesh(
+            &sections,
+            &material,
+            &path,
+            sc.bit_depth,
+            sc.mesh.max_element_length,
+        )?;
+        let q = string.reference_coordinates(&path);
+        let hole = Hole::new(
+            sc.hole
+                .iter()
+                .map(|h| HoleSection {
+                    top: h.top,
+                    bottom: h.bottom,
+                    shape: match (h.diameter, h.major, h.minor) {
+                        (Some(d), _, _) => Shape::Circle { radius: d / 2.0 },
+                        (_, Some(a), Some(b)) => Shape::Ellipse {
+                            a: a / 2.0,
+                            b: b / 2.0,
+                            orientation: h.orientation_deg.unwrap_or(0.0).to_radians(),
+                        },
+                        _ => unreachable!("validated: a hole section is a circle or an ellipse"),
+                    },
+                })
+                .collect(),
+        )?;
+        let params = StringParams {
+            gravity: GRAVITY,
+            mud_density: sc.mud.density,
+            rayleigh_alpha: sc.damping.rayleigh_alpha,
+            rayleigh_beta: sc.damping.rayleigh_beta,
+        };
+        let contact = ContactParams {
+            stiffness: sc.contact.stiffness,
+            exponent: sc.contact.exponent,
+            damping: sc.contact.damping,
+            friction: sc.friction.coefficient,
+            slip_velocity: sc.friction.slip_velocity,
+            points_per_element: sc.contact.points_per_element,
+        };
+        let bit = PaperBit {
+            kf: sc.bit.kf,
+            x0: sc.bit.x0,
+            mu: sc.bit.mu,
+            alpha1: sc.bit.alpha1,
+            alpha2: sc.bit.alpha2,
+        };
+        let model = Model::new(string, &path, params)
+            .with_contact(hole, contact)
+            .with_bit(Box::new(bit), 0.0);
+        Ok((model, q))
+    }
+
+    /// Applies the operator's commands.
+    pub fn set_inputs(&mut self, inputs: &Inputs) {
+        self.top.speed = inputs.top_drive_speed;
+        self.top.feed = inputs.block_velocity;
+        self.wob_setpoint = inputs.wob_setpoint;
+    }
+
+    /// The soft-string guess for statics at the velocities v: the string stretched along its
+    /// path by the tension N(s) = (buoyed weight below s along the hole axis) − WOB, and twisted
+    /// by the bit torque. From the stress-free state a 6 km string has almost no lateral
+    /// stiffness, and the first Newton step would throw the bit kilometres sideways.
+    pub fn soft_string_guess(&self, q: &mut [f64], v: &[f64]) {
+        let s = &self.string;
+        let n = s.nodes();
+        let b = self.bit_node();
+        let state = BitState {
+            angle: 0.0,
+            spin: v[b + 3],
+            wob_setpoint: self.wob_setpoint,
+        };
+        let mean = self.bit.as_ref().map(|law| law.mean_load(&state));
+        let wob = mean.map_or(0.0, |m| m.wob);
+        // Axial force at each node from the bottom up.
+        let mut tension = vec![0.0; n];
+        tension[n - 1] = -wob;
+        for e in (0..n - 1).rev() {
+            let el = &s.elements[e];
+            let t = self.path.at(s.node_md[e] + el.le / 2.0).tangent;
+            let w = buoyed_weight(s, e, &self.params);
+            tension[e] = tension[e + 1] + w * el.le * t.z;
+        }
+        let strain = |i: usize| {
+            let e = i.min(n - 2);
+            tension[i] / s.elements[e].props.ea
+        };
+        // Stretched length of each element, and how far the stretch moves the bit.
+        let stretched: Vec<f64> = (0..n - 1)
+            .map(|e| s.elements[e].le * (1.0 + 0.5 * (strain(e) + strain(e + 1))))
+            .collect();
+        let total: f64 = stretched.iter().sum();
+        let (length, _) = s.length_and_mass();
+        // With the bit on bottom the top drive holds the string so that the stretched string
+        // ends at the bit depth; hanging free, the top stays where it is.
+        let mut md = if self.bit.is_some() {
+            s.node_md[0] - (total - length)
+        } else {
+            s.node_md[0]
+        };
+        for i in 0..n {
+            if i > 0 {
+                md += stretched[i - 1];
+            }
+            let p = self.path.at(md);
+            for k in 0..3 {
+                q[NODE_DOFS * i + k] = p.position[k];
+                if i > 0 {
+                    q[NODE_DOFS * i + 4 + k] = p.tangent[k] * (1.0 + strain(i));
+                }
+            }
+        }
+        q[6] = 1.0 + strain(0);
+        if let Some(m) = mean {
+            let torque = m.tob;
+            for i in 1..n {
+                let el = &s.elements[i - 1];
+                q[NODE_DOFS * i + 3] = q[NODE_DOFS * (i - 1) + 3] - torque * el.le / el.props.gj;
+            }
+        }
+    }
+
+    /// The velocity field of steady drilling: every node spinning at the top-drive speed and
+    /// moving down its path tangent at the feed velocity.
+    pub fn steady_velocity(&self) -> Vec<f64> {
+        let mut v = vec![0.0; self.dofs()];
+        for (i, &md) in self.string.node_md.iter().enumerate() {
+            let t = self.path.at(md).tangent;
+            for k in 0..3 {
+                v[NODE_DOFS * i + k] = self.top.feed * t[k];
+            }
+            v[NODE_DOFS * i + 3] = self.top.speed;
+        }
+        v
+    }
+}
+
 /// The model with its integrator: the state advanced by `step(h)`.
 pub struct Simulation {
     pub model: Model,
@@ -366,6 +590,7 @@ impl Simulation {
         internal_step: f64,
     ) -> Result<Self, StepError> {
         model.freeze_damping(q0);
+        model.bit_angle0 = q0[model.bit_node() + 3];
         let hht = Hht::new(&mut model, 0.0, q0, v0, params)?;
         Ok(Simulation {
             model,
@@ -394,9 +619,26 @@ impl Simulation {
         params: HhtParams,
         internal_step: f64,
     ) -> Result<Self, String> {
+        model.soft_string_guess(&mut q, &v);
         model.freeze_damping(&q);
-        solver::solve_statics(&mut model, 0.0, &mut q, &v, 0.25).map_err(|e| e.to_string())?;
+        model.mean_bit_load = true;
+        let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
+        model.mean_bit_load = false;
+        statics.map_err(|e| e.to_string())?;
         Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
+    }
+
+    /// A scenario's run, started in steady drilling at the given inputs: gravity, WOB, wall
+    /// contact with friction, spin and feed in equilibrium (DESIGN.md §3.5).
+    pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, String> {
+        let (mut model, q) = Model::from_scenario(sc)?;
+        model.set_inputs(inputs);
+        let v = model.steady_velocity();
+        let params = HhtParams {
+            tol: sc.solver.tolerance,
+            ..HhtParams::with_alpha(sc.solver.hht_alpha)
+        };
+        Simulation::steady(model, q, v, params, sc.solver.internal_step)
     }
 
     /// Advances by h with internal steps no longer than `internal_step`.
@@ -406,5 +648,40 @@ impl Simulation {
 
     pub fn time(&self) -> f64 {
         self.hht.time()
+    }
+
+    /// The outputs at the committed state.
+    pub fn outputs(&self) -> Outputs {
+        let m = &self.model;
+        let (q, v) = (self.hht.q(), self.hht.v());
+        let b = m.bit_node();
+        let pos = Vec3::new(q[b], q[b + 1], q[b + 2]);
+        let vel = Vec3::new(v[b], v[b + 1], v[b + 2]);
+        let (top_axis, bit_axis) = m.axes();
+        let md_hint = *m.string.node_md.last().unwrap_or(&0.0);
+        let reaction = Vec3::new(
+            self.hht.reaction(0),
+            self.hht.reaction(1),
+            self.hht.reaction(2),
+        );
+        let max_contact = m.contact.as_ref().map_or(0.0, |c| {
+            c.states()
+                .iter()
+                .fold(0.0_f64, |a, s| a.max(s.normal_force))
+        });
+        Outputs {
+            bit_depth: m.path().project_near(&pos, md_hint),
+            bit_axial_velocity: vel.dot(&bit_axis),
+            bit_rotation_angle: q[b + 3] - m.bit_angle0,
+            bit_angular_velocity: v[b + 3],
+            bit_north: pos.x,
+            bit_east: pos.y,
+            bit_tvd: pos.z,
+            weight_on_bit: m.bit_load.wob,
+            torque_on_bit: m.bit_load.tob,
+            surface_torque: self.hht.reaction(3),
+            hook_load: -reaction.dot(&top_axis),
+            max_contact_force: max_contact,
+        }
     }
 }

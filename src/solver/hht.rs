@@ -14,7 +14,8 @@ pub struct HhtParams {
     pub alpha: f64,
     pub beta: f64,
     pub gamma: f64,
-    /// Newton converges when ‖Δq̈‖∞ ≤ tol · max(‖q̈‖∞, 1).
+    /// Newton converges when the last correction of the coordinates, β h² ‖Δq̈‖∞, is at most
+    /// tol times the step's own change ‖q_{n+1} − q_n‖∞ (with a floor of 1e-9 m or rad).
     pub tol: f64,
     pub max_iterations: usize,
     /// A contraction ‖Δ_k‖/‖Δ_{k−1}‖ above this triggers a fresh tangent and factorization.
@@ -80,6 +81,7 @@ struct Committed {
     q: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
+    inertia: Vec<f64>,
     forces: Vec<f64>,
 }
 
@@ -90,6 +92,7 @@ impl Committed {
         self.q.copy_from_slice(&other.q);
         self.v.copy_from_slice(&other.v);
         self.a.copy_from_slice(&other.a);
+        self.inertia.copy_from_slice(&other.inertia);
         self.forces.copy_from_slice(&other.forces);
     }
 }
@@ -100,7 +103,6 @@ pub struct Hht {
     state: Committed,
     snapshot: Committed,
     trial: Committed,
-    inertia: Vec<f64>,
     rhs: Vec<f64>,
     values: Vec<f64>,
     lu: SparseLu,
@@ -127,14 +129,14 @@ impl Hht {
             q: q0.to_vec(),
             v: v0.to_vec(),
             a: zeros.clone(),
-            forces: zeros.clone(),
+            inertia: zeros.clone(),
+            forces: zeros,
         };
         let mut hht = Hht {
             params,
             snapshot: state.clone(),
             trial: state.clone(),
             state,
-            inertia: zeros,
             rhs: vec![0.0; n - ff],
             values: vec![0.0; pattern.nnz()],
             lu: SparseLu::new(&pattern).map_err(StepError::Linear)?,
@@ -150,7 +152,7 @@ impl Hht {
             &s.q,
             &s.v,
             &s.a,
-            &mut hht.inertia,
+            &mut s.inertia,
             &mut s.forces,
             Some(Tangent {
                 values: &mut hht.values,
@@ -161,7 +163,7 @@ impl Hht {
             }),
         );
         for (k, r) in hht.rhs.iter_mut().enumerate() {
-            *r = -(hht.inertia[ff + k] + s.forces[ff + k]);
+            *r = -(s.inertia[ff + k] + s.forces[ff + k]);
         }
         hht.lu.factor(&hht.values).map_err(StepError::Linear)?;
         hht.lu.solve(&mut hht.rhs);
@@ -169,6 +171,8 @@ impl Hht {
         if s.a.iter().any(|x| !x.is_finite()) {
             return Err(StepError::NonFinite { t: t0 });
         }
+        // The inertia force with these accelerations, for the reactions at t0.
+        model.evaluate(t0, &s.q, &s.v, &s.a, &mut s.inertia, &mut s.forces, None);
         Ok(hht)
     }
 
@@ -184,18 +188,23 @@ impl Hht {
     pub fn a(&self) -> &[f64] {
         &self.state.a
     }
-    /// The forces F at the committed time (their prescribed rows are the reactions' force part).
+    /// The forces F at the committed time.
     pub fn forces(&self) -> &[f64] {
         &self.state.forces
     }
+    /// I + F in row i at the committed time: for a prescribed row, the reaction the drive exerts.
+    pub fn reaction(&self, i: usize) -> f64 {
+        self.state.inertia[i] + self.state.forces[i]
+    }
 
     /// Replaces the committed state (e.g. a restored FMU state); drops the factorization.
-    pub fn set_state(&mut self, t: f64, q: &[f64], v: &[f64], a: &[f64], forces: &[f64]) {
+    pub fn set_state(&mut self, t: f64, [q, v, a, inertia, forces]: [&[f64]; 5]) {
         let s = &mut self.state;
         s.t = t;
         s.q.copy_from_slice(q);
         s.v.copy_from_slice(v);
         s.a.copy_from_slice(a);
+        s.inertia.copy_from_slice(inertia);
         s.forces.copy_from_slice(forces);
         self.lu_h = f64::NAN;
     }
@@ -282,13 +291,13 @@ impl Hht {
                 &tr.q,
                 &tr.v,
                 &tr.a,
-                &mut self.inertia,
+                &mut tr.inertia,
                 &mut tr.forces,
                 tangent,
             );
             for (k, r) in self.rhs.iter_mut().enumerate() {
                 let i = ff + k;
-                *r = -(self.inertia[i] + (1.0 + p.alpha) * tr.forces[i]
+                *r = -(tr.inertia[i] + (1.0 + p.alpha) * tr.forces[i]
                     - p.alpha * self.state.forces[i]);
             }
             if self.rhs.iter().any(|x| !x.is_finite()) {
@@ -306,14 +315,14 @@ impl Hht {
             }
             self.lu.solve(&mut self.rhs);
             let mut norm: f64 = 0.0;
-            let mut scale: f64 = 1.0;
+            let mut scale: f64 = 1e-9;
             for (k, &da) in self.rhs.iter().enumerate() {
                 let i = ff + k;
                 tr.a[i] += da;
                 tr.q[i] += bh2 * da;
                 tr.v[i] += gh * da;
-                norm = norm.max(da.abs());
-                scale = scale.max(tr.a[i].abs());
+                norm = norm.max(bh2 * da.abs());
+                scale = scale.max((tr.q[i] - self.state.q[i]).abs());
             }
             if !norm.is_finite() {
                 self.fail();

@@ -4,6 +4,9 @@
 
 use super::{Dynamics, SparseLu, Tangent};
 
+/// Largest change of any coordinate in one Newton iteration (m or rad).
+const MAX_STEP: f64 = 0.5;
+
 /// Why statics failed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StaticsError(pub String);
@@ -40,7 +43,7 @@ pub fn solve_statics(
         let target = (lambda + inc).min(1.0);
         model.set_load_scale(target);
         let mut converged = false;
-        for _ in 0..40 {
+        for _ in 0..100 {
             total += 1;
             model.begin_step(q);
             values.fill(0.0);
@@ -66,6 +69,11 @@ pub fn solve_statics(
                 break;
             }
             lu.solve(&mut rhs);
+            // Damped Newton: no coordinate moves more than MAX_STEP in one iteration.
+            let big = rhs.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            if big > MAX_STEP {
+                rhs.iter_mut().for_each(|x| *x *= MAX_STEP / big);
+            }
             let mut norm: f64 = 0.0;
             let mut scale: f64 = 1.0;
             for (k, dq) in rhs.iter().enumerate() {

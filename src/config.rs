@@ -1,0 +1,420 @@
+//! The scenario file (DESIGN.md §2.1): serde schema with binding key names, unknown keys
+//! rejected with the key named, every value range-checked with a message naming the field.
+//! SI units, angles in degrees where the key says `_deg`.
+
+use serde::Deserialize;
+use std::path::Path;
+
+/// The paper's scenario (DESIGN.md §4, Case I), embedded as the default.
+pub const DEFAULT_SCENARIO: &str = include_str!("../resources/default_scenario.json");
+
+/// A scenario: the string, the well, the hole and the model constants.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Free text: what the scenario is and what it assumes.
+    #[serde(default)]
+    pub description: String,
+    pub string: Vec<StringEntry>,
+    #[serde(default)]
+    pub survey: Option<Vec<SurveyEntry>>,
+    /// A CSV file of stations (md, inc, azi in degrees), relative to the scenario file.
+    #[serde(default)]
+    pub survey_csv: Option<String>,
+    pub hole: Vec<HoleEntry>,
+    pub bit_depth: f64,
+    #[serde(default)]
+    pub material: MaterialEntry,
+    #[serde(default)]
+    pub contact: ContactEntry,
+    #[serde(default)]
+    pub friction: FrictionEntry,
+    #[serde(default)]
+    pub damping: DampingEntry,
+    #[serde(default)]
+    pub bit: BitEntry,
+    #[serde(default)]
+    pub solver: SolverEntry,
+    #[serde(default)]
+    pub mesh: MeshEntry,
+    #[serde(default)]
+    pub mud: MudEntry,
+}
+
+/// One string section, top to bit.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StringEntry {
+    #[serde(default)]
+    pub name: String,
+    pub od: f64,
+    #[serde(default)]
+    pub id: f64,
+    pub length: f64,
+    #[serde(default)]
+    pub mass_per_length: Option<f64>,
+    #[serde(default)]
+    pub inertia_per_length: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SurveyEntry {
+    pub md: f64,
+    pub inc_deg: f64,
+    pub azi_deg: f64,
+}
+
+/// A hole section: a circle (`diameter`) or an ellipse (`major`, `minor`, `orientation_deg`).
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct HoleEntry {
+    #[serde(default)]
+    pub name: String,
+    pub top: f64,
+    pub bottom: f64,
+    #[serde(default)]
+    pub diameter: Option<f64>,
+    #[serde(default)]
+    pub major: Option<f64>,
+    #[serde(default)]
+    pub minor: Option<f64>,
+    #[serde(default)]
+    pub orientation_deg: Option<f64>,
+}
+
+macro_rules! block {
+    ($(#[$doc:meta])* $name:ident { $($(#[$fdoc:meta])* $field:ident: $ty:ty = $default:expr),* $(,)? }) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+        #[serde(deny_unknown_fields, default)]
+        pub struct $name { $($(#[$fdoc])* pub $field: $ty),* }
+        impl Default for $name {
+            fn default() -> Self { $name { $($field: $default),* } }
+        }
+    };
+}
+
+block!(
+    /// Pipe material (steel as in the paper).
+    MaterialEntry { youngs_modulus: f64 = 210e9, poisson_ratio: f64 = 0.3, density: f64 = 7850.0 }
+);
+block!(
+    /// Hertz contact with the wall (paper values).
+    ContactEntry {
+        stiffness: f64 = 5e6,
+        exponent: f64 = 1.5,
+        damping: f64 = 1e3,
+        /// Contact points per element (evenly spaced, lower node included).
+        points_per_element: usize = 4,
+    }
+);
+block!(
+    /// Coulomb friction, smoothed with tanh(|v|/slip_velocity).
+    FrictionEntry { coefficient: f64 = 0.2, slip_velocity: f64 = 0.01 }
+);
+block!(
+    /// Rayleigh damping α_m M + β_k K.
+    DampingEntry { rayleigh_alpha: f64 = 0.017, rayleigh_beta: f64 = 5e-5 }
+);
+block!(
+    /// The paper's bit law (DESIGN.md §3.4).
+    BitEntry { kf: f64 = 2.5e7, x0: f64 = 1e-3, mu: f64 = 0.04, alpha1: f64 = 2.0, alpha2: f64 = 1.0 }
+);
+block!(
+    /// HHT-α integration.
+    SolverEntry { internal_step: f64 = 1e-4, hht_alpha: f64 = -0.3, tolerance: f64 = 1e-5 }
+);
+block!(
+    /// Meshing.
+    MeshEntry { max_element_length: f64 = 47.5 }
+);
+block!(
+    /// Drilling fluid (0: none, as in the paper).
+    MudEntry { density: f64 = 0.0 }
+);
+
+/// An invalid scenario, with a message naming the file, key or field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConfigError(pub String);
+
+impl std::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+fn err<T>(msg: String) -> Result<T, ConfigError> {
+    Err(ConfigError(msg))
+}
+
+/// Checks `lo < x` (or `lo ≤ x` when `closed`) and `x ≤ hi`, naming the field.
+fn check(field: &str, x: f64, lo: f64, closed: bool, hi: f64) -> Result<(), ConfigError> {
+    let above = if closed { x >= lo } else { x > lo };
+    if x.is_finite() && above && x <= hi {
+        return Ok(());
+    }
+    let lower = if closed { "≥" } else { ">" };
+    let upper = if hi.is_finite() {
+        format!(" and ≤ {hi}")
+    } else {
+        String::new()
+    };
+    err(format!("{field} must be {lower} {lo}{upper}, got {x}"))
+}
+
+impl Scenario {
+    /// Parses and validates a scenario from JSON text; `base` resolves `survey_csv`.
+    pub fn from_json(text: &str, base: Option<&Path>) -> Result<Self, ConfigError> {
+        let mut s: Scenario =
+            serde_json::from_str(text).map_err(|e| ConfigError(format!("scenario: {e}")))?;
+        if let Some(csv) = &s.survey_csv {
+            if s.survey.is_some() {
+                return err("scenario: give either survey or survey_csv, not both".into());
+            }
+            let path = base.map_or_else(|| Path::new(csv).to_path_buf(), |b| b.join(csv));
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                ConfigError(format!("survey_csv: cannot read {}: {e}", path.display()))
+            })?;
+            s.survey = Some(parse_survey_csv(&text)?);
+        }
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Reads and validates a scenario file.
+    pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ConfigError(format!("scenario file {}: {e}", path.display())))?;
+        Scenario::from_json(&text, path.parent())
+    }
+
+    /// The embedded default (the paper's scenario).
+    pub fn paper() -> Self {
+        Scenario::from_json(DEFAULT_SCENARIO, None).expect("the embedded scenario is valid")
+    }
+
+    /// The stations of the survey (validated).
+    pub fn stations(&self) -> &[SurveyEntry] {
+        self.survey.as_deref().unwrap_or(&[])
+    }
+
+    /// Total string length (m).
+    pub fn string_length(&self) -> f64 {
+        self.string.iter().map(|s| s.length).sum()
+    }
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        if self.string.is_empty() {
+            return err("string: at least one section is needed".into());
+        }
+        for (i, s) in self.string.iter().enumerate() {
+            let f = |k: &str| format!("string[{i}].{k}");
+            check(&f("od"), s.od, 0.0, false, 2.0)?;
+            check(&f("id"), s.id, 0.0, true, s.od)?;
+            if s.id >= s.od {
+                return err(format!("{} must be < od {}, got {}", f("id"), s.od, s.id));
+            }
+            check(&f("length"), s.length, 0.0, false, 20_000.0)?;
+            if let Some(m) = s.mass_per_length {
+                check(&f("mass_per_length"), m, 0.0, false, 1e5)?;
+            }
+            if let Some(j) = s.inertia_per_length {
+                check(&f("inertia_per_length"), j, 0.0, false, 1e4)?;
+            }
+        }
+        let survey = match &self.survey {
+            Some(v) if !v.is_empty() => v,
+            _ => return err("survey: give survey stations or survey_csv".into()),
+        };
+        for (i, st) in survey.iter().enumerate() {
+            let f = |k: &str| format!("survey[{i}].{k}");
+            check(&f("md"), st.md, 0.0, true, 50_000.0)?;
+            check(&f("inc_deg"), st.inc_deg, 0.0, true, 180.0)?;
+            check(&f("azi_deg"), st.azi_deg, -360.0, true, 360.0)?;
+            if i == 0 && st.md != 0.0 {
+                return err(format!(
+                    "survey[0].md must be 0 (the rig floor), got {}",
+                    st.md
+                ));
+            }
+            if i > 0 && st.md <= survey[i - 1].md {
+                return err(format!(
+                    "survey[{i}].md must be greater than survey[{}].md {}, got {}",
+                    i - 1,
+                    survey[i - 1].md,
+                    st.md
+                ));
+            }
+        }
+        check("bit_depth", self.bit_depth, 0.0, false, 50_000.0)?;
+        if self.hole.is_empty() {
+            return err("hole: at least one section is needed".into());
+        }
+        for (i, h) in self.hole.iter().enumerate() {
+            let f = |k: &str| format!("hole[{i}].{k}");
+            check(&f("top"), h.top, -1000.0, true, 50_000.0)?;
+            check(&f("bottom"), h.bottom, h.top, false, 50_000.0)?;
+            match (h.diameter, h.major, h.minor) {
+                (Some(d), None, None) => {
+                    check(&f("diameter"), d, 0.0, false, 5.0)?;
+                    if h.orientation_deg.is_some() {
+                        return err(format!("{} applies to ellipses only", f("orientation_deg")));
+                    }
+                }
+                (None, Some(a), Some(b)) => {
+                    check(&f("minor"), b, 0.0, false, 5.0)?;
+                    check(&f("major"), a, b, true, 5.0)?;
+                    check(
+                        &f("orientation_deg"),
+                        h.orientation_deg.unwrap_or(0.0),
+                        -360.0,
+                        true,
+                        360.0,
+                    )?;
+                }
+                _ => {
+                    return err(format!(
+                        "hole[{i}]: give either diameter, or major and minor (with orientation_deg)"
+                    ));
+                }
+            }
+        }
+        let mut sorted: Vec<&HoleEntry> = self.hole.iter().collect();
+        sorted.sort_by(|a, b| a.top.total_cmp(&b.top));
+        for w in sorted.windows(2) {
+            if w[1].top < w[0].bottom - 1e-6 {
+                return err(format!(
+                    "hole: sections [{}, {}] and [{}, {}] overlap",
+                    w[0].top, w[0].bottom, w[1].top, w[1].bottom
+                ));
+            }
+        }
+        let top_md = (self.bit_depth - self.string_length()).max(0.0);
+        let mut covered = top_md;
+        for h in &sorted {
+            if h.bottom <= covered {
+                continue;
+            }
+            if h.top > covered + 1e-6 {
+                return err(format!(
+                    "hole: no section covers md {covered} to {} (the string spans md {top_md} to {})",
+                    h.top, self.bit_depth
+                ));
+            }
+            covered = h.bottom;
+        }
+        if covered < self.bit_depth - 1e-6 {
+            return err(format!(
+                "hole: sections end at md {covered}, above the bit at {}",
+                self.bit_depth
+            ));
+        }
+        let m = &self.material;
+        check(
+            "material.youngs_modulus",
+            m.youngs_modulus,
+            0.0,
+            false,
+            1e13,
+        )?;
+        check("material.poisson_ratio", m.poisson_ratio, -1.0, false, 0.5)?;
+        check("material.density", m.density, 0.0, false, 1e5)?;
+        let c = &self.contact;
+        check("contact.stiffness", c.stiffness, 0.0, true, 1e15)?;
+        check("contact.exponent", c.exponent, 1.0, true, 3.0)?;
+        check("contact.damping", c.damping, 0.0, true, 1e9)?;
+        if c.points_per_element == 0 || c.points_per_element > 50 {
+            return err(format!(
+                "contact.points_per_element must be 1 to 50, got {}",
+                c.points_per_element
+            ));
+        }
+        check(
+            "friction.coefficient",
+            self.friction.coefficient,
+            0.0,
+            true,
+            2.0,
+        )?;
+        check(
+            "friction.slip_velocity",
+            self.friction.slip_velocity,
+            0.0,
+            false,
+            10.0,
+        )?;
+        check(
+            "damping.rayleigh_alpha",
+            self.damping.rayleigh_alpha,
+            0.0,
+            true,
+            1e3,
+        )?;
+        check(
+            "damping.rayleigh_beta",
+            self.damping.rayleigh_beta,
+            0.0,
+            true,
+            1.0,
+        )?;
+        let b = &self.bit;
+        check("bit.kf", b.kf, 0.0, true, 1e12)?;
+        check("bit.x0", b.x0, 0.0, true, 1.0)?;
+        check("bit.mu", b.mu, 0.0, true, 10.0)?;
+        check("bit.alpha1", b.alpha1, 0.0, true, 1e3)?;
+        check("bit.alpha2", b.alpha2, 0.0, true, 1e3)?;
+        check(
+            "solver.internal_step",
+            self.solver.internal_step,
+            0.0,
+            false,
+            0.1,
+        )?;
+        check(
+            "solver.hht_alpha",
+            self.solver.hht_alpha,
+            -1.0 / 3.0,
+            true,
+            0.0,
+        )?;
+        check("solver.tolerance", self.solver.tolerance, 0.0, false, 1e-1)?;
+        check(
+            "mesh.max_element_length",
+            self.mesh.max_element_length,
+            0.0,
+            false,
+            1000.0,
+        )?;
+        check("mud.density", self.mud.density, 0.0, true, 3000.0)?;
+        Ok(())
+    }
+}
+
+/// Stations from CSV text: `md,inc,azi` per line (degrees), an optional header line, `#` comments.
+pub fn parse_survey_csv(text: &str) -> Result<Vec<SurveyEntry>, ConfigError> {
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let nums: Result<Vec<f64>, _> = cells.iter().map(|c| c.parse::<f64>()).collect();
+        match nums {
+            Ok(v) if v.len() == 3 => out.push(SurveyEntry {
+                md: v[0],
+                inc_deg: v[1],
+                azi_deg: v[2],
+            }),
+            _ if out.is_empty() && n == 0 => continue, // header
+            _ => {
+                return err(format!(
+                    "survey_csv line {}: expected md,inc,azi numbers, got '{line}'",
+                    n + 1
+                ));
+            }
+        }
+    }
+    Ok(out)
+}

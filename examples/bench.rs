@@ -1,65 +1,53 @@
-//! Benchmark: the paper's full string (DESIGN.md §3.2) in a near-vertical well, started at rest
-//! in static equilibrium, rotated at 60 rpm and fed at 3.5 mm/s, integrated at 0.1 ms.
+//! Benchmark: the paper's full model (embedded scenario: Table 1 string, near-vertical well,
+//! casing and open hole, wall contact, bit law) started in steady drilling at 60 rpm, 100 kN,
+//! 3.5 mm/s, integrated at the scenario's internal step (0.1 ms).
 //! Prints steps/s and wall seconds per simulated second.
 //!
-//! cargo run --release --example bench [simulated seconds, default 0.5]
+//! cargo run --release --example bench [simulated seconds, default 1] [--no-contact]
 
-use drillstring::simulation::{Model, Simulation, StringParams};
-use drillstring::solver::HhtParams;
-use drillstring::string::{DrillString, Material, paper_string};
-use drillstring::well::{Station, WellPath};
+use drillstring::config::Scenario;
+use drillstring::simulation::{Inputs, Simulation};
 use std::time::Instant;
 
 fn main() {
-    let horizon: f64 = std::env::args()
-        .nth(1)
-        .map_or(0.5, |a| a.parse().expect("seconds"));
-    let h = 1e-4;
-    let path = WellPath::from_survey(&[
-        Station::from_degrees(0.0, 0.0, 0.0),
-        Station::from_degrees(6300.0, 0.8, 35.0),
-    ])
-    .unwrap();
-    let string =
-        DrillString::mesh(&paper_string(), &Material::default(), &path, 6270.0, 47.5).unwrap();
-    let q = string.reference_coordinates(&path);
-    println!(
-        "paper string: {} elements, {} coordinates ({} unknown)",
-        string.elements.len(),
-        string.dofs(),
-        string.pattern().n
-    );
-    let model = Model::new(string, &path, StringParams::default());
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let horizon: f64 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(1.0);
+    let contact = !args.iter().any(|a| a == "--no-contact");
+    let sc = Scenario::paper();
     let t0 = Instant::now();
-    let mut sim = Simulation::at_rest(model, q, HhtParams::default(), h).expect("statics");
+    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).expect("steady start");
+    if !contact {
+        sim.model.contact = None;
+    }
+    let start = t0.elapsed().as_secs_f64();
+    let s = &sim.model.string;
     println!(
-        "static equilibrium and start: {:.3} s",
-        t0.elapsed().as_secs_f64()
+        "paper model: {} elements, {} coordinates ({} unknown), contact {}",
+        s.elements.len(),
+        s.dofs(),
+        s.pattern().n,
+        if contact { "on" } else { "off" }
     );
-    sim.model.top.speed = 2.0 * std::f64::consts::PI;
-    sim.model.top.feed = 0.0035;
+    println!("steady start (statics in the hole): {start:.3} s");
+    let h = sim.internal_step;
     let steps = (horizon / h).round() as usize;
     let t0 = Instant::now();
     for _ in 0..steps {
         sim.step(h).expect("step");
     }
     let wall = t0.elapsed().as_secs_f64();
-    let s = sim.hht.stats;
-    let tip = 7 * (sim.model.string.nodes() - 1);
+    let st = sim.hht.stats;
     println!(
         "{steps} steps of {h} s in {wall:.3} s: {:.0} steps/s, {:.3} wall s per simulated s",
         steps as f64 / wall,
         wall / horizon
     );
     println!(
-        "Newton iterations/step {:.2}, factorizations {} ({:.4}/step)",
-        s.iterations as f64 / s.steps as f64,
-        s.factorizations,
-        s.factorizations as f64 / s.steps as f64
+        "Newton iterations/step {:.3}, factorizations {} ({:.5}/step), failed steps {}",
+        st.iterations as f64 / st.steps as f64,
+        st.factorizations,
+        st.factorizations as f64 / st.steps as f64,
+        st.failed_steps
     );
-    println!(
-        "bit spin {:.3} rad/s, bit axial velocity {:.3e} m/s",
-        sim.hht.v()[tip + 3],
-        sim.hht.v()[tip + 2]
-    );
+    println!("outputs at {:.3} s: {:?}", sim.time(), sim.outputs());
 }

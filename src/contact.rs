@@ -165,45 +165,49 @@ impl WallContact {
             let ve = string.gather(p.element, v);
             let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
             let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
-            // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
             let vel = centre(&p.s, &ve);
             let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
-            let x: [Dual<f64, 7>; 7] =
-                crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
-            let du = [x[0], x[1], x[2]];
-            let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
-            let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
-                Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
-            });
             let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
-            let Some((force, torque)) =
-                contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, &par)
-            else {
-                continue;
+            let n = [n3.x, n3.y, n3.z];
+            let (force, torque) = if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
+                // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
+                let x: [Dual<f64, 7>; 7] =
+                    crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
+                let du = [x[0], x[1], x[2]];
+                let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
+                let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
+                    Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
+                });
+                let Some((force, torque)) =
+                    contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, &par)
+                else {
+                    continue;
+                };
+                let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
+                string.scatter_matrix(p.element, &k, values);
+                (force.map(|f| f.re), torque.re)
+            } else {
+                let Some(load) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, &par)
+                else {
+                    continue;
+                };
+                load
             };
-            state.normal_force = -dot(&force, &normal).re;
+            state.normal_force = -dot(&force, &n);
             state.friction_force = (0..3)
-                .map(|i| {
-                    (force[i] + normal[i] * Dual::cst(state.normal_force))
-                        .re
-                        .powi(2)
-                })
+                .map(|i| (force[i] + n[i] * state.normal_force).powi(2))
                 .sum::<f64>()
                 .sqrt();
             let mut fe = [0.0; ELEMENT_DOFS];
             for (k, &slot) in SLOTS.iter().enumerate() {
                 for i in 0..3 {
-                    fe[slot + i] = -p.s[k] * force[i].re;
+                    fe[slot + i] = -p.s[k] * force[i];
                 }
             }
             for m in 0..2 {
-                fe[THETA[m]] = -p.lin[m] * torque.re;
+                fe[THETA[m]] = -p.lin[m] * torque;
             }
             string.scatter(p.element, &fe, forces);
-            if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
-                let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
-                string.scatter_matrix(p.element, &k, values);
-            }
         }
     }
 }

@@ -53,7 +53,8 @@ fn unknown_keys_are_named() {
 
 #[test]
 fn out_of_range_values_name_the_field() {
-    let cases: Vec<(Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(Edit, &str)> = vec![
         (
             Box::new(|v| v["string"][3]["od"] = (-0.2).into()),
             "string[3].od",

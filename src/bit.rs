@@ -13,7 +13,7 @@ pub struct BitState {
 
 /// The rock's axial force (upward along the hole) and torque (against the rotation) on the bit,
 /// with their derivatives for the Newton matrix.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BitLoad {
     pub wob: f64,
     pub tob: f64,

@@ -204,7 +204,8 @@ impl Scenario {
         self.string.iter().map(|s| s.length).sum()
     }
 
-    fn validate(&self) -> Result<(), ConfigError> {
+    /// Checks every value, naming the field of the first that is out of range.
+    pub fn validate(&self) -> Result<(), ConfigError> {
         if self.string.is_empty() {
             return err("string: at least one section is needed".into());
         }

@@ -41,7 +41,7 @@ impl Default for ContactParams {
 }
 
 /// What one contact point carried in the last evaluation.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactState {
     pub md: f64,
     pub penetration: f64,
@@ -112,6 +112,30 @@ impl WallContact {
     /// Per contact point, what it carried in the last evaluation.
     pub fn states(&self) -> &[ContactState] {
         &self.states
+    }
+
+    /// Each point's tracked measured depth and last state (for saving a run).
+    pub fn save(&self) -> (Vec<f64>, Vec<ContactState>) {
+        (
+            self.points.iter().map(|p| p.md).collect(),
+            self.states.clone(),
+        )
+    }
+
+    /// Restores what [`WallContact::save`] returned; the sections follow at the next step.
+    pub fn restore(&mut self, md: &[f64], states: &[ContactState]) -> Result<(), String> {
+        if md.len() != self.points.len() || states.len() != self.points.len() {
+            return Err(format!(
+                "saved contact has {} points, the model {}",
+                md.len(),
+                self.points.len()
+            ));
+        }
+        for (p, &m) in self.points.iter_mut().zip(md) {
+            p.md = m;
+        }
+        self.states.copy_from_slice(states);
+        Ok(())
     }
 
     /// Tracks each point's measured depth and the hole section under it (start of a step).

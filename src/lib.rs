@@ -8,6 +8,7 @@ pub mod beam;
 pub mod bit;
 pub mod config;
 pub mod contact;
+pub mod fmi2;
 pub mod simulation;
 pub mod solver;
 pub mod string;

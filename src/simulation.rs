@@ -70,6 +70,8 @@ pub struct Model {
     path: WellPath,
     weight: Vec<f64>,
     damping: Vec<ElementMatrix>,
+    /// The configuration the damping was frozen at.
+    damping_q: Vec<f64>,
     load_scale: f64,
     top_axis: [f64; 3],
     /// Hole axis at the bit, tracked each step.
@@ -88,6 +90,7 @@ impl Model {
         let bit_axis = path.at(*string.node_md.last().unwrap_or(&0.0)).tangent;
         Model {
             damping: vec![ElementMatrix::zeros(); string.elements.len()],
+            damping_q: Vec::new(),
             nodal_loads: vec![0.0; n],
             nodal_moments: Vec::new(),
             contact: None,
@@ -204,6 +207,7 @@ impl Model {
             el.add_elastic_tangent(&qe, 1.0, &mut scratch, &mut k);
             self.damping[e] = m * self.params.rayleigh_alpha + k * self.params.rayleigh_beta;
         }
+        self.damping_q = q.to_vec();
     }
 
     /// The force and torque the top drive exerts on the top node (r: 3, θ: 1, slope: 3), from
@@ -369,7 +373,7 @@ fn add_moment(
 }
 
 /// The operator's commands (DESIGN.md §2 inputs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Top-drive angular speed (rad/s).
     pub top_drive_speed: f64,
@@ -487,6 +491,15 @@ impl Model {
         Ok((model, q))
     }
 
+    /// The operator's commands in effect.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            top_drive_speed: self.top.speed,
+            wob_setpoint: self.wob_setpoint,
+            block_velocity: self.top.feed,
+        }
+    }
+
     /// Applies the operator's commands.
     pub fn set_inputs(&mut self, inputs: &Inputs) {
         self.top.speed = inputs.top_drive_speed;
@@ -572,6 +585,18 @@ impl Model {
     }
 }
 
+/// Everything a run's future depends on, for FMU state save/restore and serialization.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SavedState {
+    pub hht: solver::HhtState,
+    pub inputs: Inputs,
+    pub bit_angle0: f64,
+    pub bit_load: BitLoad,
+    pub damping_q: Vec<f64>,
+    pub contact_md: Vec<f64>,
+    pub contact: Vec<crate::contact::ContactState>,
+}
+
 /// The model with its integrator: the state advanced by `step(h)`.
 pub struct Simulation {
     pub model: Model,
@@ -639,6 +664,43 @@ impl Simulation {
             ..HhtParams::with_alpha(sc.solver.hht_alpha)
         };
         Simulation::steady(model, q, v, params, sc.solver.internal_step)
+    }
+
+    /// The run's state.
+    pub fn save(&self) -> SavedState {
+        let m = &self.model;
+        let (contact_md, contact) = m.contact.as_ref().map(|c| c.save()).unwrap_or_default();
+        SavedState {
+            hht: self.hht.save(),
+            inputs: m.inputs(),
+            bit_angle0: m.bit_angle0,
+            bit_load: m.bit_load,
+            damping_q: m.damping_q.clone(),
+            contact_md,
+            contact,
+        }
+    }
+
+    /// Restores a saved run of the same model: stepping on repeats the original bit for bit.
+    pub fn restore(&mut self, s: &SavedState) -> Result<(), String> {
+        let m = &mut self.model;
+        if s.damping_q.len() != m.dofs() {
+            return Err(format!(
+                "saved state is of a model with {} coordinates, this one has {}",
+                s.damping_q.len(),
+                m.dofs()
+            ));
+        }
+        if let Some(c) = m.contact.as_mut() {
+            c.restore(&s.contact_md, &s.contact)?;
+        }
+        if m.damping_q != s.damping_q {
+            m.freeze_damping(&s.damping_q);
+        }
+        m.set_inputs(&s.inputs);
+        m.bit_angle0 = s.bit_angle0;
+        m.bit_load = s.bit_load;
+        self.hht.restore(&s.hht).map_err(|e| e.to_string())
     }
 
     /// Advances by h with internal steps no longer than `internal_step`.

@@ -97,6 +97,21 @@ impl Committed {
     }
 }
 
+/// Everything that determines the integrator's future: the committed state and the iteration
+/// matrix its factorization was computed from (modified Newton reuses it, so restoring it is
+/// what makes a restored run repeat the original bit for bit).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct HhtState {
+    pub t: f64,
+    pub q: Vec<f64>,
+    pub v: Vec<f64>,
+    pub a: Vec<f64>,
+    pub inertia: Vec<f64>,
+    pub forces: Vec<f64>,
+    /// Step size and values of the factored iteration matrix, if any.
+    pub matrix: Option<(f64, Vec<f64>)>,
+}
+
 /// HHT-α integrator holding the state of one model.
 pub struct Hht {
     pub params: HhtParams,
@@ -197,16 +212,48 @@ impl Hht {
         self.state.inertia[i] + self.state.forces[i]
     }
 
-    /// Replaces the committed state (e.g. a restored FMU state); drops the factorization.
-    pub fn set_state(&mut self, t: f64, [q, v, a, inertia, forces]: [&[f64]; 5]) {
+    /// The integrator's state, for saving.
+    pub fn save(&self) -> HhtState {
+        let s = &self.state;
+        HhtState {
+            t: s.t,
+            q: s.q.clone(),
+            v: s.v.clone(),
+            a: s.a.clone(),
+            inertia: s.inertia.clone(),
+            forces: s.forces.clone(),
+            matrix: (self.lu.is_factored() && self.lu_h.is_finite())
+                .then(|| (self.lu_h, self.values.clone())),
+        }
+    }
+
+    /// Restores a saved state (of a model of the same size), refactoring its matrix.
+    pub fn restore(&mut self, saved: &HhtState) -> Result<(), StepError> {
+        let n = self.state.q.len();
+        let sizes = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
+        if sizes.iter().any(|x| x.len() != n) {
+            return Err(StepError::Linear(format!(
+                "saved state has {} coordinates, the model {n}",
+                saved.q.len()
+            )));
+        }
         let s = &mut self.state;
-        s.t = t;
-        s.q.copy_from_slice(q);
-        s.v.copy_from_slice(v);
-        s.a.copy_from_slice(a);
-        s.inertia.copy_from_slice(inertia);
-        s.forces.copy_from_slice(forces);
+        s.t = saved.t;
+        s.q.copy_from_slice(&saved.q);
+        s.v.copy_from_slice(&saved.v);
+        s.a.copy_from_slice(&saved.a);
+        s.inertia.copy_from_slice(&saved.inertia);
+        s.forces.copy_from_slice(&saved.forces);
         self.lu_h = f64::NAN;
+        if let Some((h, values)) = &saved.matrix {
+            if values.len() != self.values.len() {
+                return Err(StepError::Linear("saved matrix has the wrong size".into()));
+            }
+            self.values.copy_from_slice(values);
+            self.lu.factor(&self.values).map_err(StepError::Linear)?;
+            self.lu_h = *h;
+        }
+        Ok(())
     }
 
     /// Advances by `h` in equal internal steps no longer than `h_max`; a failing step is retried

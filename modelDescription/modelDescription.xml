@@ -1,0 +1,157 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The one source of truth for the FMI interface: build.rs generates the value-reference table from this file. -->
+<fmiModelDescription fmiVersion="2.0" modelName="Drillstring" guid="{8c4e7a52-3b1d-4f7e-9a0c-d5e2b6f41a73}"
+  description="Rotary drillstring-wellbore contact dynamics (ANCF beams with torsion, Hertz contact with friction in circular and elliptical holes, bit-rock law, HHT-alpha), after Li et al., Machines 2026"
+  generationTool="drillstring build tooling" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Drillstring" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="rpm" factor="9.549296585513721"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="N/m^e"/>
+    <Unit name="1"/>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="s/rad"><BaseUnit s="1" rad="-1"/></Unit>
+    <Unit name="s2/rad2"><BaseUnit s="2" rad="-2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors: bad input, calls in the wrong state, failures"/>
+    <Category name="logStatusWarning" description="warnings"/>
+    <Category name="logStatusDiscard" description="steps that could not be completed"/>
+    <Category name="logEvents" description="initialization and state changes"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- 1 --><ScalarVariable name="top_drive_speed" valueReference="1" causality="input" variability="continuous" description="commanded top-drive angular speed">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="6.283185307179586"/>
+    </ScalarVariable>
+    <!-- 2 --><ScalarVariable name="wob_setpoint" valueReference="2" causality="input" variability="continuous" description="static weight on bit W0 of the bit law">
+      <Real unit="N" displayUnit="kN" min="0" start="100000"/>
+    </ScalarVariable>
+    <!-- 3 --><ScalarVariable name="block_velocity" valueReference="3" causality="input" variability="continuous" description="downward feed velocity of the top of the string (the bit stays on bottom)">
+      <Real unit="m/s" min="0" start="0.0035"/>
+    </ScalarVariable>
+    <!-- 4 --><ScalarVariable name="bit_depth" valueReference="10" causality="output" variability="continuous" initial="calculated" description="measured depth of the bit">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 5 --><ScalarVariable name="bit_axial_velocity" valueReference="11" causality="output" variability="continuous" initial="calculated" description="bit velocity along the hole axis, positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 6 --><ScalarVariable name="bit_rotation_angle" valueReference="12" causality="output" variability="continuous" initial="calculated" description="bit rotation about its axis since the start">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 7 --><ScalarVariable name="bit_angular_velocity" valueReference="13" causality="output" variability="continuous" initial="calculated" description="bit spin rate">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 8 --><ScalarVariable name="bit_north" valueReference="14" causality="output" variability="continuous" initial="calculated" description="bit centre position north of the rig floor">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 9 --><ScalarVariable name="bit_east" valueReference="15" causality="output" variability="continuous" initial="calculated" description="bit centre position east of the rig floor">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 10 --><ScalarVariable name="bit_tvd" valueReference="16" causality="output" variability="continuous" initial="calculated" description="bit centre true vertical depth">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 11 --><ScalarVariable name="weight_on_bit" valueReference="17" causality="output" variability="continuous" initial="calculated" description="bit-rock axial force">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 12 --><ScalarVariable name="torque_on_bit" valueReference="18" causality="output" variability="continuous" initial="calculated" description="bit-rock torque">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 13 --><ScalarVariable name="surface_torque" valueReference="19" causality="output" variability="continuous" initial="calculated" description="torque the top drive applies">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 14 --><ScalarVariable name="hook_load" valueReference="20" causality="output" variability="continuous" initial="calculated" description="axial force the hook carries">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 15 --><ScalarVariable name="max_contact_force" valueReference="21" causality="output" variability="continuous" initial="calculated" description="largest wall contact force along the string, this step">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 16 --><ScalarVariable name="internal_step" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="largest internal integrator step">
+      <Real unit="s" min="1e-7" max="0.01" start="1e-4"/>
+    </ScalarVariable>
+    <!-- 17 --><ScalarVariable name="contact_stiffness" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Hertz contact stiffness k of F = k delta^e + c d(delta)/dt">
+      <Real unit="N/m^e" min="0" max="1e12" start="5e6"/>
+    </ScalarVariable>
+    <!-- 18 --><ScalarVariable name="contact_exponent" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Hertz contact exponent e">
+      <Real unit="1" min="1" max="3" start="1.5"/>
+    </ScalarVariable>
+    <!-- 19 --><ScalarVariable name="contact_damping" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="contact damping c">
+      <Real unit="N.s/m" min="0" max="1e9" start="1000"/>
+    </ScalarVariable>
+    <!-- 20 --><ScalarVariable name="friction_coefficient" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient between pipe and wall">
+      <Real unit="1" min="0" max="2" start="0.2"/>
+    </ScalarVariable>
+    <!-- 21 --><ScalarVariable name="rayleigh_alpha" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Rayleigh mass-proportional damping">
+      <Real unit="1/s" min="0" max="1000" start="0.017"/>
+    </ScalarVariable>
+    <!-- 22 --><ScalarVariable name="rayleigh_beta" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Rayleigh stiffness-proportional damping">
+      <Real unit="s" min="0" max="1" start="5e-5"/>
+    </ScalarVariable>
+    <!-- 23 --><ScalarVariable name="hht_alpha" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="HHT-alpha numerical damping parameter">
+      <Real unit="1" min="-0.3333333333333333" max="0" start="-0.3"/>
+    </ScalarVariable>
+    <!-- 24 --><ScalarVariable name="bit_kf" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="formation contact stiffness k_f of the bit law">
+      <Real unit="N/m" min="0" max="1e12" start="2.5e7"/>
+    </ScalarVariable>
+    <!-- 25 --><ScalarVariable name="bit_x0" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="formation undulation amplitude x0 of the bit law">
+      <Real unit="m" min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <!-- 26 --><ScalarVariable name="bit_mu" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="torque coefficient mu_k of the bit law">
+      <Real unit="m" min="0" max="10" start="0.04"/>
+    </ScalarVariable>
+    <!-- 27 --><ScalarVariable name="bit_alpha1" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="alpha1 of the bit torque law">
+      <Real unit="s/rad" min="0" max="1000" start="2"/>
+    </ScalarVariable>
+    <!-- 28 --><ScalarVariable name="bit_alpha2" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="alpha2 of the bit torque law">
+      <Real unit="s2/rad2" min="0" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- 29 --><ScalarVariable name="mud_density" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="drilling fluid density for buoyancy (0: none)">
+      <Real unit="kg/m3" min="0" max="3000" start="0"/>
+    </ScalarVariable>
+    <!-- 30 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of a scenario JSON file (relative paths: the working directory, then the FMU resources); empty = the default scenario">
+      <String start=""/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -187,6 +187,7 @@ impl Scenario {
         let text = std::fs::read_to_string(path)
             .map_err(|e| ConfigError(format!("scenario file {}: {e}", path.display())))?;
         Scenario::from_json(&text, path.parent())
+            .map_err(|e| ConfigError(format!("{}: {}", path.display(), e.0)))
     }
 
     /// The embedded default (the paper's scenario).

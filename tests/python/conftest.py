@@ -15,6 +15,7 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
 )
 from fmpy.fmi1 import calloc, free
+from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "Drillstring.fmu"
@@ -58,6 +59,8 @@ class Slave:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         self._log = log
+        # Like fmpy's own callbacks: a C proxy formats the message (printf) before Python sees it.
+        addLoggerProxy(ctypes.byref(self.callbacks))
         self.fmu = FMU2Slave(
             guid=guid or md.guid,
             unzipDirectory=str(unzipdir),

@@ -16,7 +16,10 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let root = manifest.parent().ok_or("the packager lives in the workspace")?.to_path_buf();
+    let root = manifest
+        .parent()
+        .ok_or("the packager lives in the workspace")?
+        .to_path_buf();
     let out = std::env::args()
         .nth(1)
         .map_or_else(|| root.join("Drillstring.fmu"), PathBuf::from);

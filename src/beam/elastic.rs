@@ -4,7 +4,7 @@ use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SectionProps,
     THETA, interpolate, scatter,
 };
-use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
+use crate::autodiff::{Real, dot, dotc, hessian_parts, seed2};
 
 /// Strain-energy density ½(EA ε² + E J κ² + G J_t κ_t²) at a point (DESIGN.md §3.1), as a
 /// function of u = (r', r'', θ').
@@ -29,6 +29,48 @@ pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionPr
     let yaw_rate = (x * ys - y * xs) / (x * x + y * y);
     let twist = u[6] + yaw_rate * z / n + dotc(&a, &fr.omega) / n;
     S::cst(0.5) * (S::cst(p.ea) * eps * eps + S::cst(p.ej) * kappa2 + S::cst(p.gj) * twist * twist)
+}
+
+/// The density of [`strain_energy_density`] and its gradient in u = (r', r'', θ'), in closed form:
+/// ∂ε/∂r' = r'/|r'|; κ² = (A B − D²)/A³ with A = r'·r', B = r''·r'', D = r'·r''; κ_t = θ' + c q + w/n
+/// with c = z/(n ρ²), q = x y_s − y x_s, w = r'·Ω.
+pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -> (f64, [f64; 7]) {
+    let a = [u[0], u[1], u[2]];
+    let b = [u[3], u[4], u[5]];
+    let aa = dot(&a, &a);
+    let n = aa.sqrt();
+    let eps = n - 1.0;
+    let bb = dot(&b, &b);
+    let ab = dot(&a, &b);
+    let k = aa * bb - ab * ab;
+    let a3 = aa * aa * aa;
+    let kappa2 = k / a3;
+    let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
+    let xs = dot(&b, &fr.t) + dot(&a, &fr.dt);
+    let ys = dot(&b, &fr.n1) + dot(&a, &fr.dn1);
+    let w = dot(&a, &fr.omega);
+    let rho2 = x * x + y * y;
+    let c = z / (n * rho2);
+    let qv = x * ys - y * xs;
+    let twist = u[6] + c * qv + w / n;
+    let energy = 0.5 * (p.ea * eps * eps + p.ej * kappa2 + p.gj * twist * twist);
+    let mut g = [0.0; 7];
+    for i in 0..3 {
+        let d_eps = a[i] / n;
+        let d_k2_a = (2.0 * bb * a[i] - 2.0 * ab * b[i]) / a3 - 6.0 * k * a[i] / (a3 * aa);
+        let d_k2_b = (2.0 * aa * b[i] - 2.0 * ab * a[i]) / a3;
+        let grad_c = fr.n2[i] / (n * rho2)
+            - z * a[i] / (n * aa * rho2)
+            - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) / (n * rho2 * rho2);
+        let dq_a = ys * fr.t[i] + x * fr.dn1[i] - xs * fr.n1[i] - y * fr.dt[i];
+        let dq_b = x * fr.n1[i] - y * fr.t[i];
+        let dt_a = qv * grad_c + c * dq_a + fr.omega[i] / n - w * a[i] / (n * aa);
+        let dt_b = c * dq_b;
+        g[i] = p.ea * eps * d_eps + 0.5 * p.ej * d_k2_a + p.gj * twist * dt_a;
+        g[3 + i] = 0.5 * p.ej * d_k2_b + p.gj * twist * dt_b;
+    }
+    g[6] = p.gj * twist;
+    (energy, g)
 }
 
 impl GaussPoint {
@@ -74,14 +116,15 @@ impl Element {
             .sum()
     }
 
-    /// Adds the elastic force Q_e = ∂U_e/∂q (Eq. 12) to `f`; returns U_e.
+    /// Adds the elastic force Q_e = ∂U_e/∂q (Eq. 12) to `f`; returns U_e. The gradient of the
+    /// density is in closed form (the tangent routine's dual-number gradient is the reference).
     pub fn add_elastic_force(&self, q: &ElementVector, f: &mut ElementVector) -> f64 {
         let mut energy = 0.0;
         for g in &self.gauss {
             let u = g.strain_state(q, self.le);
-            let w = strain_energy_density(&seed1(&u), &g.frame, &self.props);
-            energy += g.w * w.re;
-            g.scatter_strain(&w.eps, g.w, self.le, f);
+            let (w, grad) = strain_energy_gradient(&u, &g.frame, &self.props);
+            energy += g.w * w;
+            g.scatter_strain(&grad, g.w, self.le, f);
         }
         energy
     }

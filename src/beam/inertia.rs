@@ -9,7 +9,7 @@ use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
     SectionProps, THETA, interpolate, scatter,
 };
-use crate::autodiff::{Dual, Real, dot, dotc};
+use crate::autodiff::{Real, dot, dotc};
 
 /// Rotary kinetic metric m(r') (4×4) of T_rot = ½ ρJ |ṫ|² + ½ ρJ_p ω_t² (Eq. 9 integrated over
 /// the circular section, ρJ = ρJ_p/2), with ω_t = θ̇ − ψ̇ sin θ₂ = θ̇ + g·ṙ' in the path frame.
@@ -103,7 +103,10 @@ fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
 }
 
 impl Element {
-    /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) to `f`.
+    /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) to `f` (Eqs. 9, 11), in closed
+    /// form: for the diametral part f = ρJ [P r̈'/A − 2D P ṙ'/A²] (A = |r'|², D = r'·ṙ',
+    /// P = I − r'r'ᵀ/A); for the spin part f_θ = ρJ_p ω̇ and f = ρJ_p [ω̇ g + ω (G − Gᵀ) ṙ'] with
+    /// ω = θ̇ + g·ṙ', G = ∂g/∂r'. The tangent routine's dual-number force is the reference.
     pub fn add_inertia_force(
         &self,
         q: &ElementVector,
@@ -112,13 +115,43 @@ impl Element {
         f: &mut ElementVector,
     ) {
         self.add_translational_inertia(qdd, f);
+        let ip = self.props.polar_inertia;
+        let id = 0.5 * ip;
         for g in &self.gauss {
             let (a, v, vd) = g.rotary_state(q, qd, qdd);
-            let seeded: [Dual<f64, 3>; 3] = crate::autodiff::seed1(&a);
-            let md = rotary_metric(&seeded, &g.frame, &self.props);
-            let m = md.map(|r| r.map(|x| x.re));
-            let dm: [Metric<f64>; 3] = std::array::from_fn(|k| md.map(|r| r.map(|x| x.eps[k])));
-            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+            let fr = &g.frame;
+            let u = [v[0], v[1], v[2]];
+            let acc = [vd[0], vd[1], vd[2]];
+            let aa = dot(&a, &a);
+            let n = aa.sqrt();
+            let d = dot(&a, &u);
+            let aacc = dot(&a, &acc);
+            let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
+            let rho2 = x * x + y * y;
+            let c = z / (n * rho2);
+            let h: [f64; 3] = std::array::from_fn(|i| x * fr.n1[i] - y * fr.t[i]);
+            // ∇c = N2/(n ρ²) − z r'/(n³ ρ²) − 2 z (x T + y N1)/(n ρ⁴)
+            let grad_c: [f64; 3] = std::array::from_fn(|i| {
+                fr.n2[i] / (n * rho2)
+                    - z * a[i] / (n * aa * rho2)
+                    - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) / (n * rho2 * rho2)
+            });
+            let gu = c * dot(&h, &u);
+            let omega = v[3] + gu;
+            let cu = dot(&grad_c, &u);
+            let hu = dot(&h, &u);
+            let (tu, n1u) = (dot(&fr.t, &u), dot(&fr.n1, &u));
+            let omega_dot = vd[3] + c * dot(&h, &acc) + hu * cu;
+            let mut out = [0.0; 4];
+            for i in 0..3 {
+                let diametral = id
+                    * ((acc[i] - a[i] * aacc / aa) / aa
+                        - 2.0 * d * (u[i] - a[i] * d / aa) / (aa * aa));
+                let skew = h[i] * cu - grad_c[i] * hu + 2.0 * c * (fr.n1[i] * tu - fr.t[i] * n1u);
+                out[i] = diametral + ip * (omega_dot * c * h[i] + omega * skew);
+            }
+            out[3] = ip * omega_dot;
+            g.scatter_rotary(&out, g.w, f);
         }
     }
 

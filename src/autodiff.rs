@@ -41,7 +41,12 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn powf(self, e: f64) -> Self {
-        f64::powf(self, e)
+        // Hertz's 3/2 is the common case: x √x is several times cheaper than pow.
+        if e == 1.5 {
+            self * self.sqrt()
+        } else {
+            f64::powf(self, e)
+        }
     }
     #[inline(always)]
     fn value(self) -> f64 {

@@ -56,6 +56,10 @@ struct Point {
     s: [f64; 4],
     lin: [f64; 2],
     md: f64,
+    /// The path point at `md` and whether it has been computed.
+    origin: Vec3,
+    axis: Vec3,
+    tracked: bool,
     section: Option<Section>,
 }
 
@@ -73,6 +77,9 @@ struct Section {
 #[derive(Clone, Debug)]
 pub struct WallContact {
     pub params: ContactParams,
+    /// How far (m) a point may move along the hole before its cross-section is looked up again;
+    /// the section's plane and frame change by κ·slack, the wall's offset by κ·slack²/2.
+    pub slack: f64,
     hole: Hole,
     points: Vec<Point>,
     states: Vec<ContactState>,
@@ -92,6 +99,9 @@ impl WallContact {
                     s,
                     lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
                     md: string.node_md[e] + (1.0 + xi) * el.le / 2.0,
+                    origin: Vec3::zeros(),
+                    axis: Vec3::zeros(),
+                    tracked: false,
                     section: None,
                 });
             }
@@ -99,6 +109,7 @@ impl WallContact {
         let states = vec![ContactState::default(); points.len()];
         WallContact {
             params,
+            slack: 1e-3,
             hole,
             points,
             states,
@@ -138,23 +149,25 @@ impl WallContact {
         Ok(())
     }
 
-    /// Tracks each point's measured depth and the hole section under it (start of a step).
+    /// Rebuilds every point's section from its saved measured depth, exactly as the saved run
+    /// had it (a section is a function of the md it was looked up at).
+    pub fn relocate(&mut self, path: &WellPath) {
+        for p in &mut self.points {
+            locate(p, &self.hole, path);
+        }
+    }
+
+    /// Tracks each point's measured depth and the hole section under it (start of a step): a
+    /// point that moved less than `slack` along the hole keeps its section.
     pub fn update_geometry(&mut self, string: &DrillString, path: &WellPath, q: &[f64]) {
         for p in &mut self.points {
             let qe = string.gather(p.element, q);
             let r = Vec3::from(centre(&p.s, &qe));
+            if p.tracked && (r - p.origin).dot(&p.axis).abs() < self.slack {
+                continue;
+            }
             p.md = path.project_near(&r, p.md);
-            p.section = self.hole.section_at(p.md).map(|sec| {
-                let frame = path.at(p.md);
-                let (e1, e2) = sec.shape.axes(&frame);
-                Section {
-                    shape: sec.shape,
-                    origin: frame.position,
-                    e1,
-                    e2,
-                    axis: frame.tangent,
-                }
-            });
+            locate(p, &self.hole, path);
         }
     }
 
@@ -234,6 +247,24 @@ impl WallContact {
             string.scatter(p.element, &fe, forces);
         }
     }
+}
+
+/// Looks up the path frame and the hole section at the point's measured depth.
+fn locate(p: &mut Point, hole: &Hole, path: &WellPath) {
+    let frame = path.at(p.md);
+    p.origin = frame.position;
+    p.axis = frame.tangent;
+    p.tracked = true;
+    p.section = hole.section_at(p.md).map(|sec| {
+        let (e1, e2) = sec.shape.axes(&frame);
+        Section {
+            shape: sec.shape,
+            origin: frame.position,
+            e1,
+            e2,
+            axis: frame.tangent,
+        }
+    });
 }
 
 /// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇).

@@ -693,6 +693,7 @@ impl Simulation {
         }
         if let Some(c) = m.contact.as_mut() {
             c.restore(&s.contact_md, &s.contact)?;
+            c.relocate(&m.path);
         }
         if m.damping_q != s.damping_q {
             m.freeze_damping(&s.damping_q);

@@ -1,53 +1,122 @@
 //! Benchmark: the paper's full model (embedded scenario: Table 1 string, near-vertical well,
 //! casing and open hole, wall contact, bit law) started in steady drilling at 60 rpm, 100 kN,
-//! 3.5 mm/s, integrated at the scenario's internal step (0.1 ms).
-//! Prints steps/s and wall seconds per simulated second.
+//! 3.5 mm/s, integrated at the scenario's internal step (0.1 ms). Prints steps/s, wall seconds
+//! per simulated second and the share of time in residual, tangent, factorization and solve.
 //!
-//! cargo run --release --example bench [simulated seconds, default 1] [--no-contact]
+//! cargo run --release --example bench [simulated seconds, default 1] [--case FILE]
+//!     [--no-contact] [--compare]
+//!
+//! --compare also runs the unoptimised reference kernels (dual-number element and contact
+//! forces, sections looked up every step) over the same horizon and reports the speed-up and
+//! the largest difference of the bit outputs between the two runs.
 
 use drillstring::config::Scenario;
-use drillstring::simulation::{Inputs, Simulation};
+use drillstring::simulation::{Inputs, Outputs, Simulation};
 use std::time::Instant;
+
+struct Run {
+    wall: f64,
+    samples: Vec<Outputs>,
+}
+
+fn run(sc: &Scenario, horizon: f64, contact: bool, reference: bool) -> Run {
+    let t0 = Instant::now();
+    let mut sim = Simulation::from_scenario(sc, &Inputs::default()).expect("steady start");
+    if !contact {
+        sim.model.contact = None;
+    }
+    if reference {
+        sim.model.use_reference_kernels();
+    }
+    let start = t0.elapsed().as_secs_f64();
+    let h = sim.internal_step;
+    let every = (1e-3 / h).round().max(1.0) as usize;
+    let steps = (horizon / h).round() as usize;
+    let mut samples = Vec::with_capacity(steps / every + 1);
+    let t0 = Instant::now();
+    for k in 1..=steps {
+        sim.step(h).expect("step");
+        if k % every == 0 {
+            samples.push(sim.outputs());
+        }
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let st = sim.hht.stats;
+    let label = if reference {
+        "reference kernels"
+    } else {
+        "optimised"
+    };
+    let s = &sim.model.string;
+    println!(
+        "[{label}] {} elements, {} unknowns, contact {}; steady start {start:.2} s",
+        s.elements.len(),
+        s.pattern().n,
+        if contact { "on" } else { "off" }
+    );
+    println!(
+        "[{label}] {steps} steps of {h} s in {wall:.3} s: {:.0} steps/s, {:.3} wall s per simulated s",
+        steps as f64 / wall,
+        wall / horizon
+    );
+    let share = |x: f64| 100.0 * x / wall;
+    let other = wall - st.residual_time - st.tangent_time - st.factor_time - st.solve_time;
+    println!(
+        "[{label}] time: residual {:.1} %, tangent {:.1} %, factorization {:.1} %, solve {:.1} %, \
+         other (predictor, updates, geometry, outputs) {:.1} %",
+        share(st.residual_time),
+        share(st.tangent_time),
+        share(st.factor_time),
+        share(st.solve_time),
+        share(other)
+    );
+    println!(
+        "[{label}] Newton iterations/step {:.3}, factorizations {}, failed steps {}",
+        st.iterations as f64 / st.steps as f64,
+        st.factorizations,
+        st.failed_steps
+    );
+    Run { wall, samples }
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let horizon: f64 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(1.0);
     let contact = !args.iter().any(|a| a == "--no-contact");
-    let sc = Scenario::paper();
-    let t0 = Instant::now();
-    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).expect("steady start");
-    if !contact {
-        sim.model.contact = None;
+    let compare = args.iter().any(|a| a == "--compare");
+    let sc = match args.iter().position(|a| a == "--case") {
+        Some(i) => Scenario::from_file(std::path::Path::new(&args[i + 1])).expect("scenario"),
+        None => Scenario::paper(),
+    };
+    let fast = run(&sc, horizon, contact, false);
+    if !compare {
+        return;
     }
-    let start = t0.elapsed().as_secs_f64();
-    let s = &sim.model.string;
+    let slow = run(&sc, horizon, contact, true);
     println!(
-        "paper model: {} elements, {} coordinates ({} unknown), contact {}",
-        s.elements.len(),
-        s.dofs(),
-        s.pattern().n,
-        if contact { "on" } else { "off" }
+        "speed-up of the optimised code: {:.2}x (same run)",
+        slow.wall / fast.wall
     );
-    println!("steady start (statics in the hole): {start:.3} s");
-    let h = sim.internal_step;
-    let steps = (horizon / h).round() as usize;
-    let t0 = Instant::now();
-    for _ in 0..steps {
-        sim.step(h).expect("step");
+    type Pick = fn(&Outputs) -> f64;
+    let fields: [(&str, Pick, &str); 5] = [
+        ("bit_axial_velocity", |o| o.bit_axial_velocity, "m/s"),
+        ("bit_angular_velocity", |o| o.bit_angular_velocity, "rad/s"),
+        ("weight_on_bit", |o| o.weight_on_bit, "N"),
+        ("torque_on_bit", |o| o.torque_on_bit, "N·m"),
+        ("bit_depth", |o| o.bit_depth, "m"),
+    ];
+    for (name, pick, unit) in fields {
+        let diff = fast
+            .samples
+            .iter()
+            .zip(&slow.samples)
+            .map(|(a, b)| (pick(a) - pick(b)).abs())
+            .fold(0.0_f64, f64::max);
+        let range = slow.samples.iter().map(pick).fold(f64::MIN, f64::max)
+            - slow.samples.iter().map(pick).fold(f64::MAX, f64::min);
+        println!(
+            "max |Δ {name}| over {horizon} s: {diff:.3e} {unit} ({:.2e} of its range)",
+            diff / range.max(f64::MIN_POSITIVE)
+        );
     }
-    let wall = t0.elapsed().as_secs_f64();
-    let st = sim.hht.stats;
-    println!(
-        "{steps} steps of {h} s in {wall:.3} s: {:.0} steps/s, {:.3} wall s per simulated s",
-        steps as f64 / wall,
-        wall / horizon
-    );
-    println!(
-        "Newton iterations/step {:.3}, factorizations {} ({:.5}/step), failed steps {}",
-        st.iterations as f64 / st.steps as f64,
-        st.factorizations,
-        st.factorizations as f64 / st.steps as f64,
-        st.failed_steps
-    );
-    println!("outputs at {:.3} s: {:?}", sim.time(), sim.outputs());
 }

@@ -80,6 +80,8 @@ pub struct WallContact {
     /// How far (m) a point may move along the hole before its cross-section is looked up again;
     /// the section's plane and frame change by κ·slack, the wall's offset by κ·slack²/2.
     pub slack: f64,
+    /// Evaluate with the dual-number path always (the unoptimised reference of the benchmark).
+    pub reference: bool,
     hole: Hole,
     points: Vec<Point>,
     states: Vec<ContactState>,
@@ -110,6 +112,7 @@ impl WallContact {
         WallContact {
             params,
             slack: 1e-3,
+            reference: false,
             hole,
             points,
             states,
@@ -206,7 +209,7 @@ impl WallContact {
             let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
             let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
             let n = [n3.x, n3.y, n3.z];
-            let (force, torque) = if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
+            let (force, torque) = if tangent.is_some() || self.reference {
                 // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
                 let x: [Dual<f64, 7>; 7] =
                     crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
@@ -220,8 +223,10 @@ impl WallContact {
                 else {
                     continue;
                 };
-                let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
-                string.scatter_matrix(p.element, &k, values);
+                if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
+                    let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
+                    string.scatter_matrix(p.element, &k, values);
+                }
                 (force.map(|f| f.re), torque.re)
             } else {
                 let Some(load) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, &par)

@@ -67,6 +67,9 @@ pub struct Model {
     pub mean_bit_load: bool,
     /// Bit rotation angle at the start: the bit law sees the rotation since the start.
     pub bit_angle0: f64,
+    /// Evaluate the residual with the dual-number kernels (the benchmark's unoptimised
+    /// reference, the code before the closed-form kernels and geometry caching).
+    reference_kernels: bool,
     path: WellPath,
     weight: Vec<f64>,
     damping: Vec<ElementMatrix>,
@@ -105,6 +108,7 @@ impl Model {
             },
             mean_bit_load: false,
             bit_angle0: 0.0,
+            reference_kernels: false,
             path: path.clone(),
             weight,
             load_scale: 1.0,
@@ -116,6 +120,16 @@ impl Model {
             },
             params,
             string,
+        }
+    }
+
+    /// Switches to the unoptimised reference kernels (dual-number element and contact forces,
+    /// contact sections looked up every step), for the benchmark's before/after comparison.
+    pub fn use_reference_kernels(&mut self) {
+        self.reference_kernels = true;
+        if let Some(c) = self.contact.as_mut() {
+            c.reference = true;
+            c.slack = 0.0;
         }
     }
 
@@ -289,6 +303,9 @@ impl Dynamics for Model {
                 el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);
                 k += c * (t.w * t.c_vel);
                 s.scatter_matrix(e, &k, t.values);
+            } else if self.reference_kernels {
+                el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
+                el.add_elastic_force_dual(&qe, &mut fe);
             } else {
                 el.add_inertia_force(&qe, &ve, &ae, &mut fi);
                 el.add_elastic_force(&qe, &mut fe);

@@ -179,3 +179,29 @@ fn inertia_force_satisfies_power_balance() {
         "dT/dt {dtdt} vs q̇·f {power}"
     );
 }
+
+/// The closed-form residual kernels equal the dual-number ones to round-off.
+#[test]
+fn closed_form_forces_equal_the_dual_number_forces() {
+    let (el, q, qd, qdd) = setup();
+    let (mut a, mut b) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    el.add_elastic_force(&q, &mut a);
+    el.add_elastic_force_dual(&q, &mut b);
+    let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    assert!(
+        a.iter()
+            .zip(&b)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * scale),
+        "elastic"
+    );
+    let (mut a, mut b) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    el.add_inertia_force(&q, &qd, &qdd, &mut a);
+    el.add_inertia_force_dual(&q, &qd, &qdd, &mut b);
+    let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    assert!(
+        a.iter()
+            .zip(&b)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * scale),
+        "inertia"
+    );
+}

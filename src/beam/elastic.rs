@@ -4,7 +4,7 @@ use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SectionProps,
     THETA, interpolate, scatter,
 };
-use crate::autodiff::{Real, dot, dotc, hessian_parts, seed2};
+use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
 
 /// Strain-energy density ½(EA ε² + E J κ² + G J_t κ_t²) at a point (DESIGN.md §3.1), as a
 /// function of u = (r', r'', θ').
@@ -127,6 +127,16 @@ impl Element {
             g.scatter_strain(&grad, g.w, self.le, f);
         }
         energy
+    }
+
+    /// The elastic force by first-order dual numbers: the reference the closed form is checked
+    /// and benchmarked against.
+    pub fn add_elastic_force_dual(&self, q: &ElementVector, f: &mut ElementVector) {
+        for g in &self.gauss {
+            let u = g.strain_state(q, self.le);
+            let w = strain_energy_density(&seed1(&u), &g.frame, &self.props);
+            g.scatter_strain(&w.eps, g.w, self.le, f);
+        }
     }
 
     /// Adds Q_e to `f` and `scale` · K_e (K_e = ∂Q_e/∂q, exact) to `k`.

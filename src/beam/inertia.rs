@@ -155,6 +155,25 @@ impl Element {
         }
     }
 
+    /// The inertia force with the metric's derivatives by first-order dual numbers: the
+    /// reference the closed form is checked and benchmarked against.
+    pub fn add_inertia_force_dual(
+        &self,
+        q: &ElementVector,
+        qd: &ElementVector,
+        qdd: &ElementVector,
+        f: &mut ElementVector,
+    ) {
+        self.add_translational_inertia(qdd, f);
+        for g in &self.gauss {
+            let (a, v, vd) = g.rotary_state(q, qd, qdd);
+            let md = rotary_metric(&crate::autodiff::seed1(&a), &g.frame, &self.props);
+            let m = md.map(|r| r.map(|x: crate::autodiff::Dual<f64, 3>| x.re));
+            let dm: [Metric<f64>; 3] = std::array::from_fn(|k| md.map(|r| r.map(|x| x.eps[k])));
+            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+        }
+    }
+
     /// Adds the inertia force to `f` and its exact Jacobian
     /// c_acc ∂f/∂q̈ + c_vel ∂f/∂q̇ + c_pos ∂f/∂q to `k`.
     pub fn add_inertia_tangent(

@@ -65,13 +65,19 @@ impl std::fmt::Display for StepError {
     }
 }
 
-/// Work counters since the integrator was made.
+/// Work counters and wall time (s) by phase since the integrator was made.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepStats {
     pub steps: u64,
     pub iterations: u64,
     pub factorizations: u64,
     pub failed_steps: u64,
+    /// Residual evaluations without the iteration matrix.
+    pub residual_time: f64,
+    /// Residual evaluations with the iteration matrix.
+    pub tangent_time: f64,
+    pub factor_time: f64,
+    pub solve_time: f64,
 }
 
 /// A committed state: time, coordinates, velocities, accelerations and the forces F at that time.
@@ -333,6 +339,7 @@ impl Hht {
             } else {
                 None
             };
+            let clock = std::time::Instant::now();
             model.evaluate(
                 t1,
                 &tr.q,
@@ -342,6 +349,12 @@ impl Hht {
                 &mut tr.forces,
                 tangent,
             );
+            let spent = clock.elapsed().as_secs_f64();
+            if refactor {
+                self.stats.tangent_time += spent;
+            } else {
+                self.stats.residual_time += spent;
+            }
             for (k, r) in self.rhs.iter_mut().enumerate() {
                 let i = ff + k;
                 *r = -(tr.inertia[i] + (1.0 + p.alpha) * tr.forces[i]
@@ -354,13 +367,18 @@ impl Hht {
             if refactor {
                 self.stats.factorizations += 1;
                 fresh = true;
-                if let Err(e) = self.lu.factor(&self.values) {
+                let clock = std::time::Instant::now();
+                let factored = self.lu.factor(&self.values);
+                self.stats.factor_time += clock.elapsed().as_secs_f64();
+                if let Err(e) = factored {
                     self.fail();
                     return Err(StepError::Linear(e));
                 }
                 self.lu_h = h;
             }
+            let clock = std::time::Instant::now();
             self.lu.solve(&mut self.rhs);
+            self.stats.solve_time += clock.elapsed().as_secs_f64();
             let mut norm: f64 = 0.0;
             let mut scale: f64 = 1e-9;
             for (k, &da) in self.rhs.iter().enumerate() {

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The one source of truth for the FMI interface: build.rs generates the value-reference table from this file. -->
-<fmiModelDescription fmiVersion="2.0" modelName="Drillstring" guid="{8c4e7a52-3b1d-4f7e-9a0c-d5e2b6f41a73}"
+<fmiModelDescription fmiVersion="2.0" modelName="Drillstring" guid="{3f9d1c64-8a27-4e5b-b1f0-6c2e9d7a4b85}"
   description="Rotary drillstring-wellbore contact dynamics (ANCF beams with torsion, Hertz contact with friction in circular and elliptical holes, bit-rock law, HHT-alpha), after Li et al., Machines 2026"
   generationTool="drillstring build tooling" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Drillstring" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"
@@ -78,49 +78,118 @@
     <!-- 15 --><ScalarVariable name="max_contact_force" valueReference="21" causality="output" variability="continuous" initial="calculated" description="largest wall contact force along the string, this step">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- 16 --><ScalarVariable name="internal_step" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="largest internal integrator step">
+    <!-- 16 --><ScalarVariable name="max_friction_force" valueReference="22" causality="output" variability="continuous" initial="calculated" description="largest wall friction force along the string, this step">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- 17 --><ScalarVariable name="max_penetration" valueReference="23" causality="output" variability="continuous" initial="calculated" description="largest penetration of the pipe into the wall along the string, this step">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 18 --><ScalarVariable name="sensor1_axial_velocity" valueReference="30" causality="output" variability="continuous" initial="calculated" description="velocity along the hole axis at sensor 1 (md sensor_depth_1), positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 19 --><ScalarVariable name="sensor1_lateral_velocity_n1" valueReference="31" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 1 along the path frame normal N1 (north in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 20 --><ScalarVariable name="sensor1_lateral_velocity_n2" valueReference="32" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 1 along the path frame normal N2 (east in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 21 --><ScalarVariable name="sensor1_angular_velocity" valueReference="33" causality="output" variability="continuous" initial="calculated" description="spin rate at sensor 1">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 22 --><ScalarVariable name="sensor2_axial_velocity" valueReference="34" causality="output" variability="continuous" initial="calculated" description="velocity along the hole axis at sensor 2 (md sensor_depth_2), positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 23 --><ScalarVariable name="sensor2_lateral_velocity_n1" valueReference="35" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 2 along the path frame normal N1 (north in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 24 --><ScalarVariable name="sensor2_lateral_velocity_n2" valueReference="36" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 2 along the path frame normal N2 (east in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 25 --><ScalarVariable name="sensor2_angular_velocity" valueReference="37" causality="output" variability="continuous" initial="calculated" description="spin rate at sensor 2">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 26 --><ScalarVariable name="sensor3_axial_velocity" valueReference="38" causality="output" variability="continuous" initial="calculated" description="velocity along the hole axis at sensor 3 (md sensor_depth_3), positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 27 --><ScalarVariable name="sensor3_lateral_velocity_n1" valueReference="39" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 3 along the path frame normal N1 (north in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 28 --><ScalarVariable name="sensor3_lateral_velocity_n2" valueReference="40" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 3 along the path frame normal N2 (east in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 29 --><ScalarVariable name="sensor3_angular_velocity" valueReference="41" causality="output" variability="continuous" initial="calculated" description="spin rate at sensor 3">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 30 --><ScalarVariable name="sensor4_axial_velocity" valueReference="42" causality="output" variability="continuous" initial="calculated" description="velocity along the hole axis at sensor 4 (md sensor_depth_4), positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 31 --><ScalarVariable name="sensor4_lateral_velocity_n1" valueReference="43" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 4 along the path frame normal N1 (north in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 32 --><ScalarVariable name="sensor4_lateral_velocity_n2" valueReference="44" causality="output" variability="continuous" initial="calculated" description="lateral velocity at sensor 4 along the path frame normal N2 (east in a vertical hole)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 33 --><ScalarVariable name="sensor4_angular_velocity" valueReference="45" causality="output" variability="continuous" initial="calculated" description="spin rate at sensor 4">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 34 --><ScalarVariable name="internal_step" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="largest internal integrator step">
       <Real unit="s" min="1e-7" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <!-- 17 --><ScalarVariable name="contact_stiffness" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Hertz contact stiffness k of F = k delta^e + c d(delta)/dt">
+    <!-- 35 --><ScalarVariable name="contact_stiffness" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Hertz contact stiffness k of F = k delta^e + c d(delta)/dt">
       <Real unit="N/m^e" min="0" max="1e12" start="5e6"/>
     </ScalarVariable>
-    <!-- 18 --><ScalarVariable name="contact_exponent" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Hertz contact exponent e">
+    <!-- 36 --><ScalarVariable name="contact_exponent" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Hertz contact exponent e">
       <Real unit="1" min="1" max="3" start="1.5"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="contact_damping" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="contact damping c">
+    <!-- 37 --><ScalarVariable name="contact_damping" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="contact damping c">
       <Real unit="N.s/m" min="0" max="1e9" start="1000"/>
     </ScalarVariable>
-    <!-- 20 --><ScalarVariable name="friction_coefficient" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient between pipe and wall">
+    <!-- 38 --><ScalarVariable name="friction_coefficient" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient between pipe and wall">
       <Real unit="1" min="0" max="2" start="0.2"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="rayleigh_alpha" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Rayleigh mass-proportional damping">
+    <!-- 39 --><ScalarVariable name="rayleigh_alpha" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Rayleigh mass-proportional damping">
       <Real unit="1/s" min="0" max="1000" start="0.017"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="rayleigh_beta" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Rayleigh stiffness-proportional damping">
+    <!-- 40 --><ScalarVariable name="rayleigh_beta" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Rayleigh stiffness-proportional damping">
       <Real unit="s" min="0" max="1" start="5e-5"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="hht_alpha" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="HHT-alpha numerical damping parameter">
+    <!-- 41 --><ScalarVariable name="hht_alpha" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="HHT-alpha numerical damping parameter">
       <Real unit="1" min="-0.3333333333333333" max="0" start="-0.3"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="bit_kf" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="formation contact stiffness k_f of the bit law">
+    <!-- 42 --><ScalarVariable name="bit_kf" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="formation contact stiffness k_f of the bit law">
       <Real unit="N/m" min="0" max="1e12" start="2.5e7"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="bit_x0" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="formation undulation amplitude x0 of the bit law">
+    <!-- 43 --><ScalarVariable name="bit_x0" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="formation undulation amplitude x0 of the bit law">
       <Real unit="m" min="0" max="1" start="0.001"/>
     </ScalarVariable>
-    <!-- 26 --><ScalarVariable name="bit_mu" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="torque coefficient mu_k of the bit law">
+    <!-- 44 --><ScalarVariable name="bit_mu" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="torque coefficient mu_k of the bit law">
       <Real unit="m" min="0" max="10" start="0.04"/>
     </ScalarVariable>
-    <!-- 27 --><ScalarVariable name="bit_alpha1" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="alpha1 of the bit torque law">
+    <!-- 45 --><ScalarVariable name="bit_alpha1" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="alpha1 of the bit torque law">
       <Real unit="s/rad" min="0" max="1000" start="2"/>
     </ScalarVariable>
-    <!-- 28 --><ScalarVariable name="bit_alpha2" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="alpha2 of the bit torque law">
+    <!-- 46 --><ScalarVariable name="bit_alpha2" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="alpha2 of the bit torque law">
       <Real unit="s2/rad2" min="0" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- 29 --><ScalarVariable name="mud_density" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="drilling fluid density for buoyancy (0: none)">
+    <!-- 47 --><ScalarVariable name="mud_density" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="drilling fluid density for buoyancy (0: none)">
       <Real unit="kg/m3" min="0" max="3000" start="0"/>
     </ScalarVariable>
-    <!-- 30 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of a scenario JSON file (relative paths: the working directory, then the FMU resources); empty = the default scenario">
+    <!-- 48 --><ScalarVariable name="sensor_depth_1" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 1">
+      <Real unit="m" min="-1000" max="50000" start="2726.0"/>
+    </ScalarVariable>
+    <!-- 49 --><ScalarVariable name="sensor_depth_2" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 2">
+      <Real unit="m" min="-1000" max="50000" start="4627.0"/>
+    </ScalarVariable>
+    <!-- 50 --><ScalarVariable name="sensor_depth_3" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 3">
+      <Real unit="m" min="-1000" max="50000" start="6017.0"/>
+    </ScalarVariable>
+    <!-- 51 --><ScalarVariable name="sensor_depth_4" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 4">
+      <Real unit="m" min="-1000" max="50000" start="6175.0"/>
+    </ScalarVariable>
+    <!-- 52 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of a scenario JSON file (relative paths: the working directory, then the FMU resources); empty = the default scenario">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 53 --><ScalarVariable name="profile_file" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="if set, a CSV written at fmi2Terminate: per contact point along the string, its md and the largest contact force, friction force and penetration over the run">
       <String start=""/>
     </ScalarVariable>
   </ModelVariables>
@@ -138,6 +207,24 @@
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -152,6 +239,24 @@
       <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

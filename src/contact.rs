@@ -85,6 +85,8 @@ pub struct WallContact {
     hole: Hole,
     points: Vec<Point>,
     states: Vec<ContactState>,
+    /// Per point, the largest normal force, friction force and penetration recorded so far.
+    maxima: Vec<[f64; 3]>,
 }
 
 impl WallContact {
@@ -109,7 +111,9 @@ impl WallContact {
             }
         }
         let states = vec![ContactState::default(); points.len()];
+        let maxima = vec![[0.0, 0.0, f64::MIN]; points.len()];
         WallContact {
+            maxima,
             params,
             slack: 1e-3,
             reference: false,
@@ -128,17 +132,41 @@ impl WallContact {
         &self.states
     }
 
+    /// Folds the last evaluation's states into the running maxima (after a committed step).
+    pub fn record_maxima(&mut self) {
+        for (m, s) in self.maxima.iter_mut().zip(&self.states) {
+            m[0] = m[0].max(s.normal_force);
+            m[1] = m[1].max(s.friction_force);
+            m[2] = m[2].max(s.penetration);
+        }
+    }
+
+    /// Per point: md, and the largest normal force, friction force and penetration so far.
+    pub fn maxima(&self) -> impl Iterator<Item = (f64, [f64; 3])> + '_ {
+        self.points
+            .iter()
+            .map(|p| p.md)
+            .zip(self.maxima.iter().copied())
+    }
+
     /// Each point's tracked measured depth and last state (for saving a run).
-    pub fn save(&self) -> (Vec<f64>, Vec<ContactState>) {
+    pub fn save(&self) -> (Vec<f64>, Vec<ContactState>, Vec<[f64; 3]>) {
         (
             self.points.iter().map(|p| p.md).collect(),
             self.states.clone(),
+            self.maxima.clone(),
         )
     }
 
     /// Restores what [`WallContact::save`] returned; the sections follow at the next step.
-    pub fn restore(&mut self, md: &[f64], states: &[ContactState]) -> Result<(), String> {
-        if md.len() != self.points.len() || states.len() != self.points.len() {
+    pub fn restore(
+        &mut self,
+        md: &[f64],
+        states: &[ContactState],
+        maxima: &[[f64; 3]],
+    ) -> Result<(), String> {
+        let n = self.points.len();
+        if md.len() != n || states.len() != n || maxima.len() != n {
             return Err(format!(
                 "saved contact has {} points, the model {}",
                 md.len(),
@@ -149,6 +177,7 @@ impl WallContact {
             p.md = m;
         }
         self.states.copy_from_slice(states);
+        self.maxima.copy_from_slice(maxima);
         Ok(())
     }
 

@@ -426,6 +426,8 @@ pub struct Outputs {
     pub surface_torque: f64,
     pub hook_load: f64,
     pub max_contact_force: f64,
+    pub max_friction_force: f64,
+    pub max_penetration: f64,
 }
 
 impl Model {
@@ -612,6 +614,17 @@ pub struct SavedState {
     pub damping_q: Vec<f64>,
     pub contact_md: Vec<f64>,
     pub contact: Vec<crate::contact::ContactState>,
+    pub contact_maxima: Vec<[f64; 3]>,
+}
+
+/// Where on the string a sensor sits: an element, its shape values there, and the path frame
+/// (T, N1, N2) its velocities are resolved in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Probe {
+    element: usize,
+    s: [f64; 4],
+    lin: [f64; 2],
+    axes: [Vec3; 3],
 }
 
 /// The model with its integrator: the state advanced by `step(h)`.
@@ -686,7 +699,8 @@ impl Simulation {
     /// The run's state.
     pub fn save(&self) -> SavedState {
         let m = &self.model;
-        let (contact_md, contact) = m.contact.as_ref().map(|c| c.save()).unwrap_or_default();
+        let (contact_md, contact, contact_maxima) =
+            m.contact.as_ref().map(|c| c.save()).unwrap_or_default();
         SavedState {
             hht: self.hht.save(),
             inputs: m.inputs(),
@@ -695,6 +709,7 @@ impl Simulation {
             damping_q: m.damping_q.clone(),
             contact_md,
             contact,
+            contact_maxima,
         }
     }
 
@@ -709,7 +724,7 @@ impl Simulation {
             ));
         }
         if let Some(c) = m.contact.as_mut() {
-            c.restore(&s.contact_md, &s.contact)?;
+            c.restore(&s.contact_md, &s.contact, &s.contact_maxima)?;
             c.relocate(&m.path);
         }
         if m.damping_q != s.damping_q {
@@ -723,7 +738,46 @@ impl Simulation {
 
     /// Advances by h with internal steps no longer than `internal_step`.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        self.hht.advance(&mut self.model, h, self.internal_step)
+        self.hht.advance(&mut self.model, h, self.internal_step)?;
+        if let Some(c) = self.model.contact.as_mut() {
+            c.record_maxima();
+        }
+        Ok(())
+    }
+
+    /// A probe on the material point of the string at measured depth `md` at the start.
+    pub fn probe(&self, md: f64) -> Option<Probe> {
+        let s = &self.model.string;
+        let e = s
+            .node_md
+            .windows(2)
+            .position(|w| md >= w[0] && md <= w[1])?;
+        let le = s.elements[e].le;
+        let xi = 2.0 * (md - s.node_md[e]) / le - 1.0;
+        let (shape, _, _) = crate::beam::hermite(xi, le);
+        let frame = self.model.path().at(md);
+        Some(Probe {
+            element: e,
+            s: shape,
+            lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+            axes: [frame.tangent, frame.normal1, frame.normal2],
+        })
+    }
+
+    /// A probe's velocity along the hole axis, along the two path normals, and its spin rate.
+    pub fn probe_velocities(&self, p: &Probe) -> [f64; 4] {
+        let ve = self.model.string.gather(p.element, self.hht.v());
+        let mut v = Vec3::zeros();
+        for (k, &slot) in crate::beam::SLOTS.iter().enumerate() {
+            v += Vec3::new(ve[slot], ve[slot + 1], ve[slot + 2]) * p.s[k];
+        }
+        let spin = p.lin[0] * ve[crate::beam::THETA[0]] + p.lin[1] * ve[crate::beam::THETA[1]];
+        [
+            v.dot(&p.axes[0]),
+            v.dot(&p.axes[1]),
+            v.dot(&p.axes[2]),
+            spin,
+        ]
     }
 
     pub fn time(&self) -> f64 {
@@ -744,11 +798,10 @@ impl Simulation {
             self.hht.reaction(1),
             self.hht.reaction(2),
         );
-        let max_contact = m.contact.as_ref().map_or(0.0, |c| {
-            c.states()
-                .iter()
-                .fold(0.0_f64, |a, s| a.max(s.normal_force))
-        });
+        let states = m.contact.as_ref().map_or(&[][..], |c| c.states());
+        let max_of = |f: fn(&crate::contact::ContactState) -> f64| {
+            states.iter().map(f).fold(0.0_f64, f64::max)
+        };
         Outputs {
             bit_depth: m.path().project_near(&pos, md_hint),
             bit_axial_velocity: vel.dot(&bit_axis),
@@ -761,7 +814,9 @@ impl Simulation {
             torque_on_bit: m.bit_load.tob,
             surface_torque: self.hht.reaction(3),
             hook_load: -reaction.dot(&top_axis),
-            max_contact_force: max_contact,
+            max_contact_force: max_of(|s| s.normal_force),
+            max_friction_force: max_of(|s| s.friction_force),
+            max_penetration: max_of(|s| s.penetration),
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use super::{Causality, Kind, VARIABLES, Variability, variable, vr};
 use crate::config::Scenario;
-use crate::simulation::{Inputs, Outputs, SavedState, Simulation};
+use crate::simulation::{Inputs, Outputs, Probe, SavedState, Simulation};
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
@@ -72,6 +72,10 @@ pub struct Instance {
     inputs: Inputs,
     sim: Option<Simulation>,
     outputs: Outputs,
+    /// Sensors at sensor_depth_1..4 and their last velocities (axial, N1, N2, spin).
+    probes: [Option<Probe>; 4],
+    sensors: [[f64; 4]; 4],
+    profile_file: String,
     start_time: f64,
     time: f64,
     last_successful: f64,
@@ -129,6 +133,9 @@ impl Instance {
             inputs: Inputs::default(),
             sim: None,
             outputs: Outputs::default(),
+            probes: [None; 4],
+            sensors: [[0.0; 4]; 4],
+            profile_file: String::new(),
             start_time: 0.0,
             time: 0.0,
             last_successful: 0.0,
@@ -294,12 +301,27 @@ impl Instance {
         };
         match Simulation::from_scenario(&sc, &self.inputs) {
             Ok(sim) => {
-                self.outputs = sim.outputs();
+                for (k, depth) in SENSOR_DEPTHS.iter().enumerate() {
+                    let md = self.overrides[index(*depth)].unwrap_or(start(*depth));
+                    self.probes[k] = sim.probe(md);
+                }
                 self.sim = Some(sim);
+                self.refresh_outputs();
                 self.event("initialized in steady drilling");
                 Status::Ok
             }
             Err(e) => self.error(&format!("initialization: {e}")),
+        }
+    }
+
+    /// Outputs and sensor readings from the simulation's state.
+    fn refresh_outputs(&mut self) {
+        let Some(sim) = self.sim.as_ref() else { return };
+        self.outputs = sim.outputs();
+        for (value, probe) in self.sensors.iter_mut().zip(&self.probes) {
+            *value = probe
+                .as_ref()
+                .map_or([f64::NAN; 4], |p| sim.probe_velocities(p));
         }
     }
 
@@ -333,6 +355,7 @@ impl Instance {
         self.phase = Phase::Instantiated;
         self.sim = None;
         self.config_file.clear();
+        self.profile_file.clear();
         self.overrides.iter_mut().for_each(|o| *o = None);
         self.reset_inputs();
         self.outputs = Outputs::default();
@@ -389,7 +412,7 @@ impl Instance {
                             return s;
                         }
                     }
-                    output(&self.outputs, r)
+                    output(&self.outputs, &self.sensors, r)
                 }
                 _ => match self.overrides[index(r)] {
                     Some(x) => x,
@@ -500,8 +523,13 @@ impl Instance {
         self.strings.clear();
         for &r in vrs {
             self.lookup("fmi2GetString", r, Kind::String)?;
-            let s = CString::new(self.config_file.clone()).unwrap_or_default();
-            self.strings.push(s);
+            let text = if r == vr::PROFILE_FILE {
+                &self.profile_file
+            } else {
+                &self.config_file
+            };
+            self.strings
+                .push(CString::new(text.clone()).unwrap_or_default());
         }
         Ok(self.strings.iter().map(|s| s.as_ptr()).collect())
     }
@@ -518,8 +546,12 @@ impl Instance {
                 return s;
             }
             let Some(text) = x else {
-                return self.error("fmi2SetString: config_file: NULL string");
+                return self.error("fmi2SetString: NULL string");
             };
+            if r == vr::PROFILE_FILE {
+                self.profile_file = text.clone();
+                continue;
+            }
             self.config_file = text.clone();
             self.sim = None;
             // Read it now, so that a missing or invalid file is reported at this call.
@@ -566,7 +598,7 @@ impl Instance {
             Ok(()) => {
                 self.time = t + h;
                 self.last_successful = self.time;
-                self.outputs = sim.outputs();
+                self.refresh_outputs();
                 Status::Ok
             }
             Err(e) => {
@@ -639,12 +671,10 @@ impl Instance {
                     return st;
                 }
             }
-            if let Some(sim) = self.sim.as_mut() {
-                if let Err(e) = sim.restore(run) {
-                    return self.error(&format!("fmi2SetFMUstate: {e}"));
-                }
-                self.outputs = sim.outputs();
+            if let Some(Err(e)) = self.sim.as_mut().map(|sim| sim.restore(run)) {
+                return self.error(&format!("fmi2SetFMUstate: {e}"));
             }
+            self.refresh_outputs();
         } else {
             self.sim = None;
         }
@@ -696,7 +726,19 @@ fn start(r: u32) -> f64 {
     variable(r).map_or(f64::NAN, |v| v.start)
 }
 
-fn output(o: &Outputs, r: u32) -> f64 {
+/// The sensor-depth parameters, in sensor order.
+const SENSOR_DEPTHS: [u32; 4] = [
+    vr::SENSOR_DEPTH_1,
+    vr::SENSOR_DEPTH_2,
+    vr::SENSOR_DEPTH_3,
+    vr::SENSOR_DEPTH_4,
+];
+
+fn output(o: &Outputs, sensors: &[[f64; 4]; 4], r: u32) -> f64 {
+    if (vr::SENSOR1_AXIAL_VELOCITY..=vr::SENSOR4_ANGULAR_VELOCITY).contains(&r) {
+        let k = (r - vr::SENSOR1_AXIAL_VELOCITY) as usize;
+        return sensors[k / 4][k % 4];
+    }
     match r {
         vr::BIT_DEPTH => o.bit_depth,
         vr::BIT_AXIAL_VELOCITY => o.bit_axial_velocity,
@@ -710,6 +752,8 @@ fn output(o: &Outputs, r: u32) -> f64 {
         vr::SURFACE_TORQUE => o.surface_torque,
         vr::HOOK_LOAD => o.hook_load,
         vr::MAX_CONTACT_FORCE => o.max_contact_force,
+        vr::MAX_FRICTION_FORCE => o.max_friction_force,
+        vr::MAX_PENETRATION => o.max_penetration,
         _ => f64::NAN,
     }
 }

@@ -1,5 +1,5 @@
 /* A minimal FMI 2.0 host for the leak check: loads the FMU binary, runs the short scenario
-   through instantiate / initialize / step / free a few times. Usage: host <so> <resources-uri> <scenario> */
+   through instantiate / initialize / step / free a few times. Usage: host <so> <resources-uri> <scenario> <guid> */
 #include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -22,7 +22,7 @@ static void logger(void *env, const char *name, int status, const char *cat, con
 #define LOAD(T, f) __typeof__(T) f = (__typeof__(T))dlsym(lib, #f); if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
 
 int main(int argc, char **argv) {
-  if (argc < 4) return 2;
+  if (argc < 5) return 2;
   void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
   if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
   LOAD(C (*)(const char *, int, const char *, const char *, const Callbacks *, int, int), fmi2Instantiate)
@@ -37,7 +37,7 @@ int main(int argc, char **argv) {
   LOAD(int (*)(C), fmi2Terminate)
   LOAD(void (*)(C), fmi2FreeInstance)
   Callbacks cb = {logger, calloc, free, NULL, NULL};
-  const char *guid = "{8c4e7a52-3b1d-4f7e-9a0c-d5e2b6f41a73}";
+  const char *guid = argv[4];
   for (int cycle = 0; cycle < 3; cycle++) {
     C c = fmi2Instantiate("leak", 1, guid, argv[2], &cb, 0, 0);
     if (!c) return 3;

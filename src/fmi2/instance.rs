@@ -348,7 +348,29 @@ impl Instance {
             return s;
         }
         self.phase = Phase::Terminated;
+        if !self.profile_file.is_empty()
+            && let Err(e) = self.write_profile()
+        {
+            let msg = format!("fmi2Terminate: profile_file {}: {e}", self.profile_file);
+            return self.error(&msg);
+        }
         Status::Ok
+    }
+
+    /// The contact profile along the string: per contact point, its md and maxima over the run.
+    fn write_profile(&self) -> std::io::Result<()> {
+        use std::io::Write;
+        let mut out = std::io::BufWriter::new(std::fs::File::create(&self.profile_file)?);
+        writeln!(
+            out,
+            "md,max_contact_force,max_friction_force,max_penetration"
+        )?;
+        if let Some(c) = self.sim.as_ref().and_then(|s| s.model.contact.as_ref()) {
+            for (md, m) in c.maxima() {
+                writeln!(out, "{md},{},{},{}", m[0], m[1], m[2])?;
+            }
+        }
+        out.flush()
     }
 
     pub fn reset(&mut self) -> Status {

@@ -226,61 +226,79 @@ impl WallContact {
             let r = Vec3::from(centre(&p.s, &qe));
             let d = r - sec.origin;
             let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
-            let gap = sec.shape.gap(c, rp);
+            let (gap, second) = sec.shape.gaps(c, rp);
             state.penetration = gap.penetration;
             if gap.penetration <= 0.0 {
                 continue;
             }
             let ve = string.gather(p.element, v);
-            let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
-            let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
-            let vel = centre(&p.s, &ve);
-            let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
-            let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
-            let n = [n3.x, n3.y, n3.z];
-            let (force, torque) = if tangent.is_some() || self.reference {
-                // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
-                let x: [Dual<f64, 7>; 7] =
-                    crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
-                let du = [x[0], x[1], x[2]];
-                let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
-                let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
-                    Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
-                });
-                let Some((force, torque)) =
-                    contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, &par)
+            let mut fe = [0.0; ELEMENT_DOFS];
+            for g in std::iter::once(gap).chain(second) {
+                let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
+                let reference = self.reference;
+                let Some((force, torque, k)) = wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
                 else {
                     continue;
                 };
-                if let Some((values, c_vel, c_pos)) = tangent.as_mut() {
-                    let k = load_jacobian(p, &force, &torque, *c_vel, *c_pos);
+                let n = sec.e1 * g.normal[0] + sec.e2 * g.normal[1];
+                let normal = -(force[0] * n.x + force[1] * n.y + force[2] * n.z);
+                let friction = (0..3)
+                    .map(|i| (force[i] + n[i] * normal).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                state.normal_force += normal;
+                state.friction_force += friction;
+                for (kk, &slot) in SLOTS.iter().enumerate() {
+                    for i in 0..3 {
+                        fe[slot + i] -= p.s[kk] * force[i];
+                    }
+                }
+                for m in 0..2 {
+                    fe[THETA[m]] -= p.lin[m] * torque;
+                }
+                if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k) {
                     string.scatter_matrix(p.element, &k, values);
                 }
-                (force.map(|f| f.re), torque.re)
-            } else {
-                let Some(load) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, &par)
-                else {
-                    continue;
-                };
-                load
-            };
-            state.normal_force = -dot(&force, &n);
-            state.friction_force = (0..3)
-                .map(|i| (force[i] + n[i] * state.normal_force).powi(2))
-                .sum::<f64>()
-                .sqrt();
-            let mut fe = [0.0; ELEMENT_DOFS];
-            for (k, &slot) in SLOTS.iter().enumerate() {
-                for i in 0..3 {
-                    fe[slot + i] = -p.s[k] * force[i];
-                }
-            }
-            for m in 0..2 {
-                fe[THETA[m]] = -p.lin[m] * torque;
             }
             string.scatter(p.element, &fe, forces);
         }
     }
+}
+
+/// The force and torque of one wall contact on a point, and −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) if
+/// `jacobian` gives (c_vel, c_pos); dual numbers only when a Jacobian (or the reference) is asked.
+#[allow(clippy::too_many_arguments)]
+fn wall_load(
+    p: &Point,
+    sec: &Section,
+    gap: &crate::well::WallGap,
+    ve: &ElementVector,
+    rp: f64,
+    par: &ContactParams,
+    jacobian: Option<(f64, f64)>,
+    reference: bool,
+) -> Option<([f64; 3], f64, Option<ElementMatrix>)> {
+    let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
+    let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
+    let vel = centre(&p.s, ve);
+    let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
+    let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
+    if jacobian.is_none() && !reference {
+        let n = [n3.x, n3.y, n3.z];
+        let (force, torque) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
+        return Some((force, torque, None));
+    }
+    // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
+    let x: [Dual<f64, 7>; 7] =
+        crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
+    let du = [x[0], x[1], x[2]];
+    let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
+    let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
+        Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
+    });
+    let (force, torque) = contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
+    let k = jacobian.map(|(c_vel, c_pos)| load_jacobian(p, &force, &torque, c_vel, c_pos));
+    Some((force.map(|f| f.re), torque.re, k))
 }
 
 /// Looks up the path frame and the hole section at the point's measured depth.

@@ -148,3 +148,44 @@ fn gap_derivatives_match_finite_differences() {
         }
     }
 }
+
+/// A stabilizer centred near the major axis of the paper's ellipse reaches both minor-axis
+/// walls: two contacts, with opposite normals, each the nearest wall point on its side of the
+/// axis (against dense sampling of that half), so the section's forces do not flip sides.
+#[test]
+fn both_walls_touched_across_the_major_axis() {
+    let (a, b, rp) = (0.453 / 2.0, 0.33736 / 2.0, 0.3334 / 2.0 + 0.003);
+    let shape = Shape::Ellipse {
+        a,
+        b,
+        orientation: 0.0,
+    };
+    for c in [[0.0, 0.0005], [0.02, -0.0003], [-0.015, 0.0]] {
+        let (g1, g2) = shape.gaps(c, rp);
+        let g2 = g2.unwrap_or_else(|| panic!("{c:?}: only one contact"));
+        assert!(g1.penetration > 0.0 && g2.penetration > 0.0);
+        assert!(
+            g1.normal[1] * g2.normal[1] < 0.0,
+            "{c:?}: normals on opposite sides"
+        );
+        // The second one is the nearest point of the other half.
+        let (lo, hi) = if g1.normal[1] >= 0.0 {
+            (std::f64::consts::PI, 2.0 * std::f64::consts::PI)
+        } else {
+            (0.0, std::f64::consts::PI)
+        };
+        let dense = (0..=200_000)
+            .map(|k| {
+                let phi = lo + (hi - lo) * k as f64 / 200_000.0;
+                ((a * phi.cos() - c[0]).powi(2) + (b * phi.sin() - c[1]).powi(2)).sqrt()
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (rp - g2.penetration - dense).abs() < 1e-8,
+            "{c:?}: {} vs dense {dense}",
+            rp - g2.penetration
+        );
+    }
+    // Well off the axis only the near wall is reached.
+    assert!(shape.gaps([0.0, 0.01], 0.3334 / 2.0).1.is_none());
+}

@@ -111,6 +111,55 @@ impl Shape {
         }
     }
 
+    /// The walls the pipe touches: the nearest (always returned, for its gap) and, in an
+    /// ellipse, a second local minimum of the distance on the other side of the major axis when
+    /// the pipe reaches that wall too. A pipe nearly as wide as the minor axis, centred near
+    /// the major axis, presses on both sides: one contact per section would flip between them.
+    pub fn gaps(&self, c: [f64; 2], pipe_radius: f64) -> (WallGap, Option<WallGap>) {
+        let first = self.gap(c, pipe_radius);
+        let Shape::Ellipse { a, b, .. } = *self else {
+            return (first, None);
+        };
+        // The other half: below the major axis if the nearest point is above it, and so on.
+        let above = first.normal[1] >= 0.0;
+        let (lo, hi) = if above {
+            (std::f64::consts::PI, 2.0 * std::f64::consts::PI)
+        } else {
+            (0.0, std::f64::consts::PI)
+        };
+        let d2 = |phi: f64| (a * phi.cos() - c[0]).powi(2) + (b * phi.sin() - c[1]).powi(2);
+        let n = 48;
+        let step = (hi - lo) / n as f64;
+        let (k, _) = (1..n)
+            .map(|k| (k, d2(lo + k as f64 * step)))
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("samples");
+        let kphi = lo + k as f64 * step;
+        // A local minimum strictly inside the half (not a major-axis vertex shared with the other).
+        if !(d2(kphi) <= d2(kphi - step) && d2(kphi) <= d2(kphi + step)) {
+            return (first, None);
+        }
+        let phi = golden_minimum(&d2, kphi - step, kphi + step);
+        if phi <= lo + 1e-9 || phi >= hi - 1e-9 {
+            return (first, None);
+        }
+        let p = [a * phi.cos(), b * phi.sin()];
+        let d = d2(phi).sqrt();
+        if d >= pipe_radius {
+            return (first, None);
+        }
+        let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));
+        let g = (gx * gx + gy * gy).sqrt();
+        let q = (a * p[1] / b).powi(2) + (b * p[0] / a).powi(2);
+        let kappa = a * b / q.powf(1.5);
+        let second = WallGap {
+            penetration: pipe_radius - d,
+            normal: [gx / g, gy / g],
+            curvature_factor: kappa / (1.0 - kappa * d),
+        };
+        (first, Some(second))
+    }
+
     /// Unit vectors of the shape's axes in the global frame, from the path frame.
     pub fn axes(&self, frame: &PathPoint) -> (Vec3, Vec3) {
         let phi = match *self {
@@ -123,6 +172,32 @@ impl Shape {
             frame.normal2 * c - frame.normal1 * s,
         )
     }
+}
+
+/// The minimum of a unimodal f on [lo, hi] by golden-section search, to round-off.
+fn golden_minimum(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..80 {
+        if f1 < f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - r * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + r * (hi - lo);
+            f2 = f(x2);
+        }
+        if hi - lo < 1e-13 {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// The point of the ellipse x²/a² + y²/b² = 1 (a ≥ b) nearest to `c` — the global minimum for

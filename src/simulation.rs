@@ -351,6 +351,12 @@ impl Dynamics for Model {
         self.bit_axis = self.path.at(md).tangent;
     }
 
+    fn end_step(&mut self) {
+        if let Some(c) = self.contact.as_mut() {
+            c.record_maxima();
+        }
+    }
+
     fn set_load_scale(&mut self, scale: f64) {
         self.load_scale = scale;
     }
@@ -738,11 +744,7 @@ impl Simulation {
 
     /// Advances by h with internal steps no longer than `internal_step`.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        self.hht.advance(&mut self.model, h, self.internal_step)?;
-        if let Some(c) = self.model.contact.as_mut() {
-            c.record_maxima();
-        }
-        Ok(())
+        self.hht.advance(&mut self.model, h, self.internal_step)
     }
 
     /// A probe on the material point of the string at measured depth `md` at the start.

@@ -397,6 +397,7 @@ impl Hht {
                 tr.t = t1;
                 std::mem::swap(&mut self.state, &mut self.trial);
                 self.stats.steps += 1;
+                model.end_step();
                 return Ok(());
             }
             // Slow contraction with an old matrix: refresh it. With a fresh one, keep iterating.

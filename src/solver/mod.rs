@@ -50,6 +50,8 @@ pub trait Dynamics {
     /// Called with the committed coordinates before each step (and each statics iteration):
     /// the model may update geometry it holds fixed during the step's iteration.
     fn begin_step(&mut self, q: &[f64]);
+    /// Called after each committed step (internal steps included), e.g. to record maxima.
+    fn end_step(&mut self) {}
     /// Scales the external loads (statics load stepping); 1 is the full load.
     fn set_load_scale(&mut self, scale: f64);
 }

@@ -42,3 +42,33 @@ def test_serialized_state_continues_identically_in_a_fresh_instance(md, unzipped
         assert "not a serialized Drillstring state" in b.text()
     a.free()
     b.free()
+
+
+def test_sensor_outputs_and_contact_profile(md, unzipped, tmp_path):
+    """A sensor placed at the bit reads the bit's velocities; the profile file lists every
+    contact point with its maxima, consistent with the per-step maxima outputs."""
+    import numpy as np
+
+    s = Slave(md, unzipped)
+    profile = tmp_path / "profile.csv"
+    s.fmu.setString([s.vr["profile_file"]], [str(profile)])
+    s.fmu.setReal([s.vr["sensor_depth_4"]], [752.3])
+    s.fmu.setReal([s.vr["sensor_depth_1"]], [300.0])
+    s.start()
+    peak = 0.0
+    t = 0.0
+    for _ in range(40):
+        s.fmu.doStep(t, 0.005)
+        t += 0.005
+        axial, spin, bit_axial, bit_spin, fc = s.get(
+            "sensor4_axial_velocity", "sensor4_angular_velocity", "bit_axial_velocity",
+            "bit_angular_velocity", "max_contact_force")
+        assert abs(axial - bit_axial) < 1e-9 and abs(spin - bit_spin) < 1e-9
+        peak = max(peak, fc)
+    lateral = s.get("sensor1_lateral_velocity_n1", "sensor1_lateral_velocity_n2")
+    assert all(np.isfinite(lateral))
+    s.free()
+    rows = np.genfromtxt(profile, delimiter=",", names=True)
+    assert len(rows) > 20 and np.all(np.diff(rows["md"]) > 0)
+    # The profile records every internal step, the output only communication points.
+    assert rows["max_contact_force"].max() >= peak - 1e-9 * max(peak, 1.0)

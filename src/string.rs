@@ -27,35 +27,6 @@ pub struct SectionSpec {
     pub inertia_per_length: Option<f64>,
 }
 
-/// The paper's string (Table 1, DESIGN.md §3.2), top to bit: 6245.23 m.
-pub fn paper_string() -> Vec<SectionSpec> {
-    let rows: [(&str, f64, f64, f64, f64, f64); 13] = [
-        ("drill pipe", 149.2, 127.4, 1140.0, 36.9, 0.178),
-        ("drill pipe", 149.2, 129.9, 4745.0, 33.0, 0.161),
-        ("heavy-weight drill pipe", 149.2, 92.1, 144.0, 84.4, 0.324),
-        ("drill collar", 203.2, 71.44, 27.0, 221.7, 1.286),
-        ("drilling jar", 203.0, 0.0, 10.0, 252.5, 1.300),
-        ("drill collar", 203.2, 71.44, 126.0, 221.7, 1.286),
-        ("drill collar", 228.6, 76.2, 18.0, 284.6, 2.065),
-        ("stabilizer", 333.4, 0.0, 1.8, 681.0, 9.461),
-        ("drill collar", 228.6, 76.2, 9.0, 284.6, 2.065),
-        ("stabilizer", 333.4, 0.0, 1.8, 681.0, 9.461),
-        ("drill collar", 228.6, 76.2, 18.0, 284.6, 2.065),
-        ("shock sub", 229.0, 0.0, 4.0, 321.3, 2.106),
-        ("drill bit", 333.4, 0.0, 0.63, 681.0, 9.461),
-    ];
-    rows.iter()
-        .map(|&(name, od, id, length, mass, inertia)| SectionSpec {
-            name: name.into(),
-            od: od * 1e-3,
-            id: id * 1e-3,
-            length,
-            mass_per_length: Some(mass),
-            inertia_per_length: Some(inertia),
-        })
-        .collect()
-}
-
 /// The pipe material.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {

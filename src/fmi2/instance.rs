@@ -29,6 +29,16 @@ pub enum Phase {
     Error,
 }
 
+/// Every phase: for the calls allowed at any time after fmi2Instantiate.
+const EVERY_PHASE: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::Initialization,
+    Phase::StepComplete,
+    Phase::StepFailed,
+    Phase::Terminated,
+    Phase::Error,
+];
+
 /// Log categories of modelDescription.xml, in its order.
 pub const CATEGORIES: [&str; 5] = [
     "logStatusError",
@@ -531,17 +541,7 @@ impl Instance {
     }
 
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const std::ffi::c_char>, Status> {
-        self.allow(
-            "fmi2GetString",
-            &[
-                Phase::Instantiated,
-                Phase::Initialization,
-                Phase::StepComplete,
-                Phase::StepFailed,
-                Phase::Terminated,
-                Phase::Error,
-            ],
-        )?;
+        self.allow("fmi2GetString", EVERY_PHASE)?;
         self.strings.clear();
         for &r in vrs {
             self.lookup("fmi2GetString", r, Kind::String)?;
@@ -663,17 +663,7 @@ impl Instance {
     }
 
     pub fn set_state(&mut self, s: &FmuState) -> Status {
-        if let Err(st) = self.allow(
-            "fmi2SetFMUstate",
-            &[
-                Phase::Instantiated,
-                Phase::Initialization,
-                Phase::StepComplete,
-                Phase::StepFailed,
-                Phase::Terminated,
-                Phase::Error,
-            ],
-        ) {
+        if let Err(st) = self.allow("fmi2SetFMUstate", EVERY_PHASE) {
             return st;
         }
         if s.overrides.len() != self.overrides.len() {

@@ -3,8 +3,11 @@
 
 mod common;
 use common::*;
-use drillstring::simulation::{Simulation, StringParams};
+use drillstring::bit::PaperBit;
+use drillstring::contact::ContactParams;
+use drillstring::simulation::{Inputs, Simulation, StringParams};
 use drillstring::solver::{HhtParams, StepError};
+use drillstring::well::{Hole, HoleSection, Shape};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -33,19 +36,39 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// A 1 km string hanging in a 30° hole, spun and fed from the top.
+/// A 1 km string on bottom in a 30° hole with an elliptical bottom section, lying on the wall,
+/// drilling at 6 rad/s and 1 cm/s.
 fn running_simulation(params: HhtParams) -> Simulation {
     let path = straight_path(30.0, 10.0);
-    let (model, q) = uniform_model(
-        &path,
-        tube(0.1492, 0.1274, 1000.0, Some(36.9)),
-        47.5,
-        StringParams::default(),
-    );
-    let mut sim = Simulation::at_rest(model, q, params, 1e-4).unwrap();
-    sim.model.top.speed = 6.0;
-    sim.model.top.feed = 0.01;
-    sim
+    let section = tube(0.1492, 0.1274, 1000.0, Some(36.9));
+    let (model, q) = uniform_model(&path, section, 47.5, StringParams::default());
+    let hole = Hole::new(vec![
+        HoleSection {
+            top: -10.0,
+            bottom: 900.0,
+            shape: Shape::Circle { radius: 0.11 },
+        },
+        HoleSection {
+            top: 900.0,
+            bottom: 1100.0,
+            shape: Shape::Ellipse {
+                a: 0.13,
+                b: 0.1,
+                orientation: 0.3,
+            },
+        },
+    ])
+    .unwrap();
+    let mut model = model
+        .with_contact(hole, ContactParams::default())
+        .with_bit(Box::new(PaperBit::default()), 2e4);
+    model.set_inputs(&Inputs {
+        top_drive_speed: 6.0,
+        wob_setpoint: 2e4,
+        block_velocity: 0.01,
+    });
+    let v = model.steady_velocity();
+    Simulation::steady(model, q, v, params, 1e-4).unwrap()
 }
 
 #[test]

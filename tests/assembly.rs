@@ -29,13 +29,6 @@ fn curved_model() -> (Model, Vec<f64>) {
     (model, q)
 }
 
-fn residual(model: &mut Model, q: &[f64], v: &[f64], a: &[f64], w: f64) -> Vec<f64> {
-    let n = q.len();
-    let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
-    model.evaluate(0.0, q, v, a, &mut i, &mut f, None);
-    (FIRST_FREE..n).map(|k| i[k] + w * f[k]).collect()
-}
-
 #[test]
 fn assembled_iteration_matrix_matches_finite_differences() {
     let (mut model, q0) = curved_model();
@@ -82,12 +75,7 @@ fn assembled_iteration_matrix_matches_finite_differences() {
                 w,
             }),
         );
-        let mut dense = vec![0.0; m * m];
-        for c in 0..m {
-            for p in pattern.col_ptr[c]..pattern.col_ptr[c + 1] {
-                dense[pattern.row_idx[p] * m + c] = values[p];
-            }
-        }
+        let dense = dense(&pattern, &values);
         let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
         for c in 0..m {
             let shifted = |d: f64| {

@@ -40,6 +40,11 @@ fn pressed_pipe(path: &WellPath, force: f64, params: StringParams) -> (Model, Ve
     (model, q, beam_stiffness)
 }
 
+/// The contact state of the last contact point (the tip).
+fn tip_contact(model: &Model) -> drillstring::contact::ContactState {
+    *model.contact.as_ref().unwrap().states().last().unwrap()
+}
+
 /// Penetration under the part of the load the wall carries: δ = (F_c/k)^(1/e) within 1 %,
 /// with F_c = F − (3EI/L³) δ the load not carried by the (soft) cantilever.
 #[test]
@@ -50,14 +55,7 @@ fn hertz_penetration_under_a_lateral_load() {
             let (mut model, mut q, kb) = pressed_pipe(&path, force, weightless());
             let rest = vec![0.0; q.len()];
             solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();
-            let state = model
-                .contact
-                .as_ref()
-                .unwrap()
-                .states()
-                .last()
-                .copied()
-                .unwrap();
+            let state = tip_contact(&model);
             let delta = state.penetration;
             let p = ContactParams::default();
             let exact = ((force - kb * delta) / p.stiffness).powf(1.0 / p.exponent);
@@ -86,14 +84,7 @@ fn friction_torque_of_a_spinning_pipe() {
         v[7 * i + 3] = omega;
     }
     solve_statics(&mut model, 0.0, &mut q, &v, 0.25).unwrap();
-    let state = model
-        .contact
-        .as_ref()
-        .unwrap()
-        .states()
-        .last()
-        .copied()
-        .unwrap();
+    let state = tip_contact(&model);
     let mu = ContactParams::default().friction;
     let rp = 0.127 / 2.0;
     let fc = force / (1.0 + mu * mu).sqrt();
@@ -110,13 +101,6 @@ fn friction_torque_of_a_spinning_pipe() {
         (torque - mu * fc * rp).abs() / (mu * fc * rp) < 0.01,
         "torque {torque}"
     );
-}
-
-fn residual(model: &mut Model, q: &[f64], v: &[f64], a: &[f64], w: f64) -> Vec<f64> {
-    let n = q.len();
-    let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
-    model.evaluate(0.0, q, v, a, &mut i, &mut f, None);
-    (FIRST_FREE..n).map(|k| i[k] + w * f[k]).collect()
 }
 
 /// With wall contact in a circular and an elliptical section and the bit on bottom, the contact
@@ -179,7 +163,7 @@ fn contact_and_bit_jacobian_matches_finite_differences() {
     };
     for (name, by_velocity, h) in [("∂/∂v", true, 1e-6), ("∂/∂q", false, 1e-8)] {
         let (c_vel, c_pos) = if by_velocity { (1.0, 0.0) } else { (0.0, 1.0) };
-        let mut dense = vec![0.0; m * m];
+        let mut matrix = vec![0.0; m * m];
         for (model, sign) in [(&mut full, 1.0), (&mut bare, -1.0)] {
             let mut values = vec![0.0; pattern.nnz()];
             let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
@@ -191,10 +175,8 @@ fn contact_and_bit_jacobian_matches_finite_differences() {
                 w,
             };
             model.evaluate(0.0, &q, &v, &a, &mut i, &mut f, Some(t));
-            for c in 0..m {
-                for p in pattern.col_ptr[c]..pattern.col_ptr[c + 1] {
-                    dense[pattern.row_idx[p] * m + c] += sign * values[p];
-                }
+            for (x, d) in matrix.iter_mut().zip(dense(&pattern, &values)) {
+                *x += sign * d;
             }
         }
         let in_contact = full
@@ -222,7 +204,7 @@ fn contact_and_bit_jacobian_matches_finite_differences() {
             let rm = part(&mut full, &mut bare, &qm, &vm);
             for r in 0..m {
                 let fd = (rp[r] - rm[r]) / (2.0 * h);
-                worst = worst.max((fd - dense[r * m + c]).abs());
+                worst = worst.max((fd - matrix[r * m + c]).abs());
                 scale = scale.max(fd.abs());
             }
         }

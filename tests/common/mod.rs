@@ -2,6 +2,8 @@
 #![allow(dead_code)]
 
 use drillstring::simulation::{Model, StringParams};
+use drillstring::solver::{Dynamics, SparsePattern};
+use drillstring::string::FIRST_FREE;
 use drillstring::string::{DrillString, Material, SectionSpec};
 use drillstring::well::{Station, Vec3, WellPath};
 
@@ -64,4 +66,24 @@ pub fn node_position(q: &[f64], i: usize) -> Vec3 {
 /// E J of a tube with E = 210 GPa.
 pub fn bending_stiffness(od: f64, id: f64) -> f64 {
     210e9 * std::f64::consts::PI / 64.0 * (od.powi(4) - id.powi(4))
+}
+
+/// The free rows of I + w F at (q, q̇, q̈): the residual whose Jacobian the iteration matrix is.
+pub fn residual(model: &mut Model, q: &[f64], v: &[f64], a: &[f64], w: f64) -> Vec<f64> {
+    let n = q.len();
+    let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
+    model.evaluate(0.0, q, v, a, &mut i, &mut f, None);
+    (FIRST_FREE..n).map(|k| i[k] + w * f[k]).collect()
+}
+
+/// A sparse matrix's values as a dense row-major matrix.
+pub fn dense(pattern: &SparsePattern, values: &[f64]) -> Vec<f64> {
+    let m = pattern.n;
+    let mut d = vec![0.0; m * m];
+    for c in 0..m {
+        for p in pattern.col_ptr[c]..pattern.col_ptr[c + 1] {
+            d[pattern.row_idx[p] * m + c] += values[p];
+        }
+    }
+    d
 }

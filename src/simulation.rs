@@ -660,19 +660,9 @@ impl Simulation {
         })
     }
 
-    /// Starts at rest in static equilibrium under the model's loads, from the configuration q.
-    pub fn at_rest(
-        model: Model,
-        q: Vec<f64>,
-        params: HhtParams,
-        internal_step: f64,
-    ) -> Result<Self, String> {
-        let v = vec![0.0; q.len()];
-        Simulation::steady(model, q, v, params, internal_step)
-    }
-
     /// Starts in the equilibrium of motion with the velocity field `v` (e.g. steady rotation at
-    /// the top-drive speed and feed), from the configuration q; damping is frozen there.
+    /// the top-drive speed and feed; zeros for a start at rest), from the configuration q;
+    /// damping is frozen there.
     pub fn steady(
         mut model: Model,
         mut q: Vec<f64>,

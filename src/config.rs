@@ -117,9 +117,26 @@ block!(
     /// Rayleigh damping α_m M + β_k K.
     DampingEntry { rayleigh_alpha: f64 = 0.017, rayleigh_beta: f64 = 5e-5 }
 );
+/// Which bit–rock law: the paper's (DESIGN.md §3.4, a prescribed force) or Khulief's form with
+/// the formation as a spring on the bit's depth below the bottom.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum BitLawKind {
+    #[default]
+    Paper,
+    Formation,
+}
+
 block!(
-    /// The paper's bit law (DESIGN.md §3.4).
-    BitEntry { kf: f64 = 2.5e7, x0: f64 = 1e-3, mu: f64 = 0.04, alpha1: f64 = 2.0, alpha2: f64 = 1.0 }
+    /// The bit law's constants (DESIGN.md §3.4).
+    BitEntry {
+        law: BitLawKind = BitLawKind::Paper,
+        kf: f64 = 2.5e7,
+        x0: f64 = 1e-3,
+        mu: f64 = 0.04,
+        alpha1: f64 = 2.0,
+        alpha2: f64 = 1.0,
+    }
 );
 block!(
     /// HHT-α integration.

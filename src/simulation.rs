@@ -3,8 +3,8 @@
 //! the outputs (DESIGN.md §2, §3).
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
-use crate::bit::{BitLaw, BitLoad, BitState, PaperBit};
-use crate::config::Scenario;
+use crate::bit::{BitLaw, BitLoad, BitState, FormationBit, PaperBit};
+use crate::config::{BitLawKind, Scenario};
 use crate::contact::{ContactParams, WallContact};
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepError, Tangent};
 use crate::string::{DrillString, FIRST_FREE, Material, SectionSpec};
@@ -67,6 +67,8 @@ pub struct Model {
     pub mean_bit_load: bool,
     /// Bit rotation angle at the start: the bit law sees the rotation since the start.
     pub bit_angle0: f64,
+    /// Top and bit positions at the start (the hole bottom is where the bit started).
+    pub starts: [Vec3; 2],
     /// Evaluate the residual with the dual-number kernels (the benchmark's unoptimised
     /// reference, the code before the closed-form kernels and geometry caching).
     reference_kernels: bool,
@@ -105,9 +107,12 @@ impl Model {
                 dwob_dangle: 0.0,
                 dtob_dangle: 0.0,
                 dtob_dspin: 0.0,
+                dwob_ddepth: 0.0,
+                dtob_ddepth: 0.0,
             },
             mean_bit_load: false,
             bit_angle0: 0.0,
+            starts: [Vec3::zeros(); 2],
             reference_kernels: false,
             path: path.clone(),
             weight,
@@ -174,6 +179,12 @@ impl Model {
             angle: q[b + 3] - self.bit_angle0,
             spin: v[b + 3],
             wob_setpoint: self.wob_setpoint,
+            // The start's equilibrium defines the bottom: there the bit is on it by definition.
+            depth: if self.mean_bit_load {
+                0.0
+            } else {
+                self.bit_depth_below_bottom(q)
+            },
         };
         let full = if self.mean_bit_load {
             law.mean_load(&state)
@@ -188,6 +199,8 @@ impl Model {
             dwob_dangle: k * full.dwob_dangle,
             dtob_dangle: k * full.dtob_dangle,
             dtob_dspin: k * full.dtob_dspin,
+            dwob_ddepth: k * full.dwob_ddepth,
+            dtob_ddepth: k * full.dtob_ddepth,
         };
         self.bit_load = load;
         // The rock pushes up the hole axis and resists the rotation: external −F_WOB T, −T_TOB.
@@ -206,6 +219,27 @@ impl Model {
         if let Some(p) = pattern.position(b + 3 - ff, b + 3 - ff) {
             t.values[p] += t.w * (t.c_pos * load.dtob_dangle + t.c_vel * load.dtob_dspin);
         }
+        // depth = (r_bit − r_bit0)·T − (the top's feed), so ∂depth/∂r_bit = T.
+        let axis = self.bit_axis;
+        for j in 0..3 {
+            for i in 0..3 {
+                if let Some(p) = pattern.position(b + i - ff, b + j - ff) {
+                    t.values[p] += t.w * t.c_pos * load.dwob_ddepth * axis[i] * axis[j];
+                }
+            }
+            if let Some(p) = pattern.position(b + 3 - ff, b + j - ff) {
+                t.values[p] += t.w * t.c_pos * load.dtob_ddepth * axis[j];
+            }
+        }
+    }
+
+    /// How far the bit is below the hole bottom, which is drilled at the block velocity: the
+    /// bit's displacement along the hole axis since the start less the top's feed.
+    fn bit_depth_below_bottom(&self, q: &[f64]) -> f64 {
+        let b = self.bit_node();
+        let bit = Vec3::new(q[b], q[b + 1], q[b + 2]) - self.starts[1];
+        let top = Vec3::new(q[0], q[1], q[2]) - self.starts[0];
+        bit.dot(&self.bit_axis) - top.dot(&Vec3::from(self.top_axis))
     }
 
     /// Freezes the Rayleigh damping C_e = α_m M_e + β_k K_e (Eq. 13) at configuration q, so that
@@ -510,9 +544,13 @@ impl Model {
             alpha1: sc.bit.alpha1,
             alpha2: sc.bit.alpha2,
         };
+        let law: Box<dyn BitLaw> = match sc.bit.law {
+            BitLawKind::Paper => Box::new(bit),
+            BitLawKind::Formation => Box::new(FormationBit(bit)),
+        };
         let model = Model::new(string, &path, params)
             .with_contact(hole, contact)
-            .with_bit(Box::new(bit), 0.0);
+            .with_bit(law, 0.0);
         Ok((model, q))
     }
 
@@ -544,6 +582,7 @@ impl Model {
             angle: 0.0,
             spin: v[b + 3],
             wob_setpoint: self.wob_setpoint,
+            depth: 0.0,
         };
         let mean = self.bit.as_ref().map(|law| law.mean_load(&state));
         let wob = mean.map_or(0.0, |m| m.wob);
@@ -616,6 +655,7 @@ pub struct SavedState {
     pub hht: solver::HhtState,
     pub inputs: Inputs,
     pub bit_angle0: f64,
+    pub starts: [[f64; 3]; 2],
     pub bit_load: BitLoad,
     pub damping_q: Vec<f64>,
     pub contact_md: Vec<f64>,
@@ -651,7 +691,12 @@ impl Simulation {
         internal_step: f64,
     ) -> Result<Self, StepError> {
         model.freeze_damping(q0);
-        model.bit_angle0 = q0[model.bit_node() + 3];
+        let b = model.bit_node();
+        model.bit_angle0 = q0[b + 3];
+        model.starts = [
+            Vec3::new(q0[0], q0[1], q0[2]),
+            Vec3::new(q0[b], q0[b + 1], q0[b + 2]),
+        ];
         let hht = Hht::new(&mut model, 0.0, q0, v0, params)?;
         Ok(Simulation {
             model,
@@ -701,6 +746,7 @@ impl Simulation {
             hht: self.hht.save(),
             inputs: m.inputs(),
             bit_angle0: m.bit_angle0,
+            starts: m.starts.map(|v| [v.x, v.y, v.z]),
             bit_load: m.bit_load,
             damping_q: m.damping_q.clone(),
             contact_md,
@@ -728,6 +774,7 @@ impl Simulation {
         }
         m.set_inputs(&s.inputs);
         m.bit_angle0 = s.bit_angle0;
+        m.starts = s.starts.map(Vec3::from);
         m.bit_load = s.bit_load;
         self.hht.restore(&s.hht).map_err(|e| e.to_string())
     }

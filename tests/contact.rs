@@ -3,12 +3,12 @@
 
 mod common;
 use common::*;
-use drillstring::bit::PaperBit;
+use drillstring::bit::{BitLaw, FormationBit, PaperBit};
 use drillstring::contact::ContactParams;
 use drillstring::simulation::{Model, StringParams};
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material};
-use drillstring::well::{Hole, HoleSection, Shape, WellPath};
+use drillstring::well::{Hole, HoleSection, Shape, Vec3, WellPath};
 
 fn circle(top: f64, bottom: f64, diameter: f64) -> HoleSection {
     HoleSection {
@@ -107,7 +107,16 @@ fn friction_torque_of_a_spinning_pipe() {
 /// and bit part of the assembled iteration matrix (the model's minus the same model's without
 /// them) matches finite differences of the same part of the residual.
 #[test]
-fn contact_and_bit_jacobian_matches_finite_differences() {
+fn contact_and_paper_bit_jacobian_matches_finite_differences() {
+    contact_and_bit_jacobian(Box::new(PaperBit::default()));
+}
+
+#[test]
+fn contact_and_formation_bit_jacobian_matches_finite_differences() {
+    contact_and_bit_jacobian(Box::new(FormationBit(PaperBit::default())));
+}
+
+fn contact_and_bit_jacobian(law: Box<dyn BitLaw>) {
     let path = straight_path(10.0, 40.0);
     let sections = [
         tube(0.1492, 0.1274, 40.0, Some(36.9)),
@@ -130,7 +139,7 @@ fn contact_and_bit_jacobian_matches_finite_differences() {
     let mut bare = Model::new(mesh(), &path, StringParams::default());
     let mut full = Model::new(mesh(), &path, StringParams::default())
         .with_contact(hole, ContactParams::default())
-        .with_bit(Box::new(PaperBit::default()), 1e5);
+        .with_bit(law, 1e5);
     let mut q = mesh().reference_coordinates(&path);
     let n = q.len();
     for i in 1..full.string.nodes() {
@@ -142,6 +151,10 @@ fn contact_and_bit_jacobian_matches_finite_differences() {
         }
         q[7 * i + 3] = 0.3 * i as f64;
     }
+    // The hole bottom 2 mm above the bit: the formation law is in its spring range.
+    let b = full.bit_node();
+    let bit = Vec3::new(q[b], q[b + 1], q[b + 2]);
+    full.starts = [Vec3::new(q[0], q[1], q[2]), bit - full.axes().1 * 0.002];
     full.begin_step(&q);
     bare.begin_step(&q);
     let v: Vec<f64> = (0..n)

@@ -202,3 +202,25 @@ fn paper_scenario_starts_without_a_transient() {
         "start transient {first} vs steady vibration {steady}"
     );
 }
+
+/// With Khulief's form of the bit law (the formation a spring k_f on the bit's depth), the rock
+/// restrains the bit: in the paper's scenario its axial velocity stays within 3 x0 ω of the feed
+/// (a bit riding a surface x0 sin θ moves at x0 ω), where the prescribed-force law drives the
+/// string's axial resonance.
+#[test]
+fn formation_bit_law_keeps_the_bit_riding_the_bottom() {
+    let mut sc = drillstring::config::Scenario::paper();
+    sc.bit.law = drillstring::config::BitLawKind::Formation;
+    let inputs = Inputs::default();
+    let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
+    let bound = 3.0 * sc.bit.x0 * inputs.top_drive_speed;
+    let mut worst = 0.0_f64;
+    for _ in 0..1000 {
+        sim.step(2e-3).unwrap();
+        worst = worst.max((sim.outputs().bit_axial_velocity - inputs.block_velocity).abs());
+    }
+    eprintln!(
+        "formation law: bit axial velocity within {worst:.4} m/s of the feed (bound {bound:.4})"
+    );
+    assert!(worst < bound, "{worst} vs {bound}");
+}

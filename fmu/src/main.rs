@@ -139,7 +139,10 @@ coordinate per node: axial, bending, torsional and whirl motion, large rotations
 circles or ellipses; contact with the wall is Hertzian with damping, friction is tanh-smoothed Coulomb
 friction on the slip of the contact point (rotation and axial motion), with its torque about the pipe.</li>
 <li>The bit–rock law (Li et al. after Khulief et al.): F<sub>WOB</sub> = W0 + k<sub>f</sub> x0 (1 − sin θ<sub>bit</sub>),
-T<sub>TOB</sub> = μ<sub>k</sub> (tanh ω + α1 ω/(1 + α2 ω²)) F<sub>WOB</sub>, θ<sub>bit</sub> counted from the start.</li>
+T<sub>TOB</sub> = μ<sub>k</sub> (tanh ω + α1 ω/(1 + α2 ω²)) F<sub>WOB</sub>, θ<sub>bit</sub> counted from the start.
+With <code>"bit": {{"law": "formation"}}</code> in the scenario, Khulief's form: the formation is a spring
+k<sub>f</sub> on the bit's depth below a bottom drilled at the block velocity,
+F<sub>WOB</sub> = max(0, W0 + k<sub>f</sub> (x0 (1 − sin θ) + depth)).</li>
 <li>The top node turns at <code>top_drive_speed</code> and moves down the hole at <code>block_velocity</code>;
 <code>surface_torque</code> and <code>hook_load</code> are its reactions.</li>
 <li>Time integration is HHT-α (internal step <code>internal_step</code>, sub-stepped inside each

@@ -16,7 +16,7 @@ pub struct BitState {
 
 /// The rock's axial force (upward along the hole) and torque (against the rotation) on the bit,
 /// with their derivatives for the Newton matrix.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BitLoad {
     pub wob: f64,
     pub tob: f64,
@@ -109,16 +109,8 @@ impl BitLaw for FormationBit {
         let b = &self.0;
         let wob = surface.wob + b.kf * s.depth;
         if wob <= 0.0 {
-            let zero = BitLoad {
-                wob: 0.0,
-                tob: 0.0,
-                dwob_dangle: 0.0,
-                dtob_dangle: 0.0,
-                dtob_dspin: 0.0,
-                dwob_ddepth: 0.0,
-                dtob_ddepth: 0.0,
-            };
-            return zero;
+            // Off the bottom: no force, no torque.
+            return BitLoad::default();
         }
         let f = surface.tob / surface.wob.max(f64::MIN_POSITIVE);
         let df = surface.dtob_dspin / surface.wob.max(f64::MIN_POSITIVE);

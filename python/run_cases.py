@@ -129,14 +129,28 @@ def main():
     ap.add_argument("--cases", nargs="*", default=list(CASES))
     ap.add_argument("--study", type=float, default=8.0, help="horizon of the time-step study (0: skip)")
     ap.add_argument("--out", default="out/cases")
+    ap.add_argument("--bit-law", choices=["paper", "formation"], default="paper",
+                    help="the scenario's bit law (formation: Khulief's spring on the bit's depth)")
     args = ap.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    resources = pathlib.Path(__file__).resolve().parents[1] / "resources"
+    configs = {}
+    for name, (config, _) in CASES.items():
+        if args.bit_law == "paper":
+            configs[name] = config
+            continue
+        sc = json.loads((resources / (config or "default_scenario.json")).read_text())
+        sc.setdefault("bit", {})["law"] = args.bit_law
+        path = out / f"case{name}_{args.bit_law}.json"
+        path.write_text(json.dumps(sc, indent=2))
+        configs[name] = str(path.resolve())
     skip = min(2.0, 0.1 * args.horizon)
     results = {}
     for name in args.cases:
-        config, what = CASES[name]
-        print(f"Case {name} ({what}), {args.horizon} s")
+        what = CASES[name][1]
+        config = configs[name]
+        print(f"Case {name} ({what}, bit law {args.bit_law}), {args.horizon} s")
         t0 = time.time()
         r, prof = simulate(args.fmu, config, args.horizon, args.interval, out, f"case{name}")
         results[name] = (r, prof, time.time() - t0)
@@ -187,7 +201,7 @@ def main():
         for dt in [5e-4, 1e-4, 5e-5]:
             label = f"study_{dt * 1e3:g}ms"
             print(f"time-step study: internal step {dt * 1e3:g} ms, {args.study} s")
-            r, _ = simulate(args.fmu, "", args.study, 1e-3, out, label, step=dt)
+            r, _ = simulate(args.fmu, configs["I"], args.study, 1e-3, out, label, step=dt)
             study[dt] = r
         fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
         for dt, r in study.items():
@@ -211,8 +225,9 @@ def write_report(out, results, study, args, skip):
     lines = [
         "# The paper's well: Cases I–III",
         "",
-        f"Run by `python/run_cases.py --horizon {args.horizon:g}` through Drillstring.fmu in fmpy "
-        f"(outputs every {args.interval * 1e3:g} ms; amplitudes after the first {skip:g} s).",
+        f"Run by `python/run_cases.py --horizon {args.horizon:g} --bit-law {args.bit_law}` through "
+        f"Drillstring.fmu in fmpy (outputs every {args.interval * 1e3:g} ms; amplitudes after the "
+        f"first {skip:g} s).",
         "",
         "## Assumptions (the paper does not give these)",
         "",

@@ -76,6 +76,8 @@ pub struct Instance {
     resources: Option<PathBuf>,
     /// The scenario from the resources (or the embedded default).
     base: Scenario,
+    /// The scenario read from `config_file`, if one is set.
+    file: Option<Scenario>,
     config_file: String,
     /// Parameter values set by the importer, by index in [`VARIABLES`].
     overrides: Vec<Option<f64>>,
@@ -138,6 +140,7 @@ impl Instance {
             phase: Phase::Instantiated,
             resources,
             base,
+            file: None,
             config_file: String::new(),
             overrides: vec![None; VARIABLES.len()],
             inputs: Inputs::default(),
@@ -239,65 +242,37 @@ impl Instance {
         Status::Ok
     }
 
-    /// The scenario in effect: config_file (or the resources' default) with the parameters set.
-    fn scenario(&self) -> Result<Scenario, String> {
-        let mut sc = if self.config_file.is_empty() {
-            self.base.clone()
+    /// Reads the scenario named by `config_file` (relative paths: the working directory, then
+    /// the resources); an empty name is the resources' default.
+    fn load_config(&mut self, name: &str) -> Result<(), String> {
+        if name.is_empty() {
+            self.file = None;
         } else {
-            let given = Path::new(&self.config_file);
+            let given = Path::new(name);
             let path = if given.is_absolute() || given.exists() {
                 given.to_path_buf()
             } else if let Some(r) = self.resources.as_ref().filter(|r| r.join(given).exists()) {
                 r.join(given)
             } else {
-                return Err(format!("config_file {}: no such file", self.config_file));
+                return Err(format!("config_file {name}: no such file"));
             };
-            Scenario::from_file(&path).map_err(|e| format!("config_file: {e}"))?
-        };
+            let sc = Scenario::from_file(&path).map_err(|e| format!("config_file: {e}"))?;
+            self.file = Some(sc);
+        }
+        self.config_file = name.to_string();
+        Ok(())
+    }
+
+    /// The scenario in effect: config_file's (or the resources' default) with the parameters set.
+    fn scenario(&self) -> Result<Scenario, String> {
+        let mut sc = self.file.as_ref().unwrap_or(&self.base).clone();
         for (v, value) in VARIABLES.iter().zip(&self.overrides) {
-            let Some(x) = *value else { continue };
-            let slot = match v.vr {
-                vr::INTERNAL_STEP => &mut sc.solver.internal_step,
-                vr::CONTACT_STIFFNESS => &mut sc.contact.stiffness,
-                vr::CONTACT_EXPONENT => &mut sc.contact.exponent,
-                vr::CONTACT_DAMPING => &mut sc.contact.damping,
-                vr::FRICTION_COEFFICIENT => &mut sc.friction.coefficient,
-                vr::RAYLEIGH_ALPHA => &mut sc.damping.rayleigh_alpha,
-                vr::RAYLEIGH_BETA => &mut sc.damping.rayleigh_beta,
-                vr::HHT_ALPHA => &mut sc.solver.hht_alpha,
-                vr::BIT_KF => &mut sc.bit.kf,
-                vr::BIT_X0 => &mut sc.bit.x0,
-                vr::BIT_MU => &mut sc.bit.mu,
-                vr::BIT_ALPHA1 => &mut sc.bit.alpha1,
-                vr::BIT_ALPHA2 => &mut sc.bit.alpha2,
-                vr::MUD_DENSITY => &mut sc.mud.density,
-                _ => continue,
-            };
-            *slot = x;
+            if let (Some(x), Some(slot)) = (*value, parameter_slot(&mut sc, v.vr)) {
+                *slot = x;
+            }
         }
         sc.validate().map_err(|e| e.0)?;
         Ok(sc)
-    }
-
-    /// The value of a parameter in effect (set, else the scenario's).
-    fn parameter(&self, sc: &Scenario, v: u32) -> Option<f64> {
-        Some(match v {
-            vr::INTERNAL_STEP => sc.solver.internal_step,
-            vr::CONTACT_STIFFNESS => sc.contact.stiffness,
-            vr::CONTACT_EXPONENT => sc.contact.exponent,
-            vr::CONTACT_DAMPING => sc.contact.damping,
-            vr::FRICTION_COEFFICIENT => sc.friction.coefficient,
-            vr::RAYLEIGH_ALPHA => sc.damping.rayleigh_alpha,
-            vr::RAYLEIGH_BETA => sc.damping.rayleigh_beta,
-            vr::HHT_ALPHA => sc.solver.hht_alpha,
-            vr::BIT_KF => sc.bit.kf,
-            vr::BIT_X0 => sc.bit.x0,
-            vr::BIT_MU => sc.bit.mu,
-            vr::BIT_ALPHA1 => sc.bit.alpha1,
-            vr::BIT_ALPHA2 => sc.bit.alpha2,
-            vr::MUD_DENSITY => sc.mud.density,
-            _ => return None,
-        })
     }
 
     /// Builds the run (steady-drilling equilibrium) if it is not there yet.
@@ -387,6 +362,7 @@ impl Instance {
         self.phase = Phase::Instantiated;
         self.sim = None;
         self.config_file.clear();
+        self.file = None;
         self.profile_file.clear();
         self.overrides.iter_mut().for_each(|o| *o = None);
         self.reset_inputs();
@@ -449,7 +425,7 @@ impl Instance {
                 _ => match self.overrides[index(r)] {
                     Some(x) => x,
                     None => match self.scenario() {
-                        Ok(sc) => self.parameter(&sc, r).unwrap_or(v.start),
+                        Ok(mut sc) => parameter_slot(&mut sc, r).map_or(v.start, |x| *x),
                         Err(e) => return self.error(&format!("fmi2GetReal: {e}")),
                     },
                 },
@@ -574,13 +550,15 @@ impl Instance {
                 self.profile_file = text.clone();
                 continue;
             }
-            self.config_file = text.clone();
-            self.sim = None;
             // Read it now, so that a missing or invalid file is reported at this call.
-            if let Err(e) = self.scenario() {
-                self.config_file.clear();
+            if let Err(e) = self
+                .load_config(text)
+                .and_then(|()| self.scenario().map(drop))
+            {
+                let _ = self.load_config("");
                 return self.error(&format!("fmi2SetString: {e}"));
             }
+            self.sim = None;
         }
         Status::Ok
     }
@@ -670,7 +648,11 @@ impl Instance {
             return self.error("fmi2SetFMUstate: the state is of another FMU version");
         }
         let rebuild = self.config_file != s.config_file || self.overrides != s.overrides;
-        self.config_file = s.config_file.clone();
+        if self.config_file != s.config_file
+            && let Err(e) = self.load_config(&s.config_file)
+        {
+            return self.error(&format!("fmi2SetFMUstate: {e}"));
+        }
         self.overrides = s.overrides.clone();
         self.inputs = s.inputs;
         if rebuild {
@@ -725,6 +707,27 @@ impl Instance {
         self.phase = Phase::Error;
         self.error(msg)
     }
+}
+
+/// The scenario field a model-constant parameter overrides (DESIGN.md §2).
+fn parameter_slot(sc: &mut Scenario, r: u32) -> Option<&mut f64> {
+    Some(match r {
+        vr::INTERNAL_STEP => &mut sc.solver.internal_step,
+        vr::CONTACT_STIFFNESS => &mut sc.contact.stiffness,
+        vr::CONTACT_EXPONENT => &mut sc.contact.exponent,
+        vr::CONTACT_DAMPING => &mut sc.contact.damping,
+        vr::FRICTION_COEFFICIENT => &mut sc.friction.coefficient,
+        vr::RAYLEIGH_ALPHA => &mut sc.damping.rayleigh_alpha,
+        vr::RAYLEIGH_BETA => &mut sc.damping.rayleigh_beta,
+        vr::HHT_ALPHA => &mut sc.solver.hht_alpha,
+        vr::BIT_KF => &mut sc.bit.kf,
+        vr::BIT_X0 => &mut sc.bit.x0,
+        vr::BIT_MU => &mut sc.bit.mu,
+        vr::BIT_ALPHA1 => &mut sc.bit.alpha1,
+        vr::BIT_ALPHA2 => &mut sc.bit.alpha2,
+        vr::MUD_DENSITY => &mut sc.mud.density,
+        _ => return None,
+    })
 }
 
 fn index(r: u32) -> usize {

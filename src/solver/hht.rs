@@ -93,13 +93,18 @@ struct Committed {
 
 impl Committed {
     /// Copies another state of the same size without allocating.
-    fn copy_from(&mut self, other: &Committed) {
-        self.t = other.t;
-        self.q.copy_from_slice(&other.q);
-        self.v.copy_from_slice(&other.v);
-        self.a.copy_from_slice(&other.a);
-        self.inertia.copy_from_slice(&other.inertia);
-        self.forces.copy_from_slice(&other.forces);
+    fn copy_from(&mut self, o: &Committed) {
+        self.assign(o.t, [&o.q, &o.v, &o.a, &o.inertia, &o.forces]);
+    }
+
+    /// Sets time, q, q̇, q̈, inertia and forces from slices of the same size.
+    fn assign(&mut self, t: f64, [q, v, a, inertia, forces]: [&[f64]; 5]) {
+        self.t = t;
+        self.q.copy_from_slice(q);
+        self.v.copy_from_slice(v);
+        self.a.copy_from_slice(a);
+        self.inertia.copy_from_slice(inertia);
+        self.forces.copy_from_slice(forces);
     }
 }
 
@@ -236,20 +241,14 @@ impl Hht {
     /// Restores a saved state (of a model of the same size), refactoring its matrix.
     pub fn restore(&mut self, saved: &HhtState) -> Result<(), StepError> {
         let n = self.state.q.len();
-        let sizes = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
+        let sizes: [&[f64]; 5] = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
         if sizes.iter().any(|x| x.len() != n) {
             return Err(StepError::Linear(format!(
                 "saved state has {} coordinates, the model {n}",
                 saved.q.len()
             )));
         }
-        let s = &mut self.state;
-        s.t = saved.t;
-        s.q.copy_from_slice(&saved.q);
-        s.v.copy_from_slice(&saved.v);
-        s.a.copy_from_slice(&saved.a);
-        s.inertia.copy_from_slice(&saved.inertia);
-        s.forces.copy_from_slice(&saved.forces);
+        self.state.assign(saved.t, sizes);
         self.lu_h = f64::NAN;
         if let Some((h, values)) = &saved.matrix {
             if values.len() != self.values.len() {

@@ -189,3 +189,63 @@ fn both_walls_touched_across_the_major_axis() {
     // Well off the axis only the near wall is reached.
     assert!(shape.gaps([0.0, 0.01], 0.3334 / 2.0).1.is_none());
 }
+
+/// The far-side contact over the whole interior of ellipses a/b = 1.34 and 2: for every centre
+/// on a grid, the interior local minima of the distance to the other half by dense sampling
+/// (200 000 points); `gaps` with a pipe wide enough to reach everything must return the nearest
+/// of them within 1e-8 m, or none when there is none (the distance along that half then only
+/// rises from the major-axis vertices).
+#[test]
+fn far_side_contact_is_the_other_halfs_interior_minimum() {
+    let b = 0.33736 / 2.0;
+    for ratio in [1.34, 2.0] {
+        let a = b * ratio;
+        let shape = Shape::Ellipse {
+            a,
+            b,
+            orientation: 0.0,
+        };
+        let (mut found, mut none) = (0, 0);
+        for i in -12..=12 {
+            for j in -12..=12 {
+                let c = [0.95 * a * i as f64 / 12.0, 0.95 * b * j as f64 / 12.0];
+                if (c[0] / a).powi(2) + (c[1] / b).powi(2) >= 0.95 {
+                    continue;
+                }
+                let (first, second) = shape.gaps(c, 10.0);
+                let (lo, hi) = if first.normal[1] >= 0.0 {
+                    (std::f64::consts::PI, 2.0 * std::f64::consts::PI)
+                } else {
+                    (0.0, std::f64::consts::PI)
+                };
+                let n = 200_000;
+                let d: Vec<f64> = (0..=n)
+                    .map(|k| {
+                        let phi = lo + (hi - lo) * k as f64 / n as f64;
+                        ((a * phi.cos() - c[0]).powi(2) + (b * phi.sin() - c[1]).powi(2)).sqrt()
+                    })
+                    .collect();
+                let dense = (1..n)
+                    .filter(|&k| d[k] <= d[k - 1] && d[k] <= d[k + 1] && k > 2 && k < n - 2)
+                    .map(|k| d[k])
+                    .fold(f64::INFINITY, f64::min);
+                match second {
+                    Some(g) => {
+                        found += 1;
+                        let ours = 10.0 - g.penetration;
+                        assert!(
+                            (ours - dense).abs() < 1e-8,
+                            "a/b {ratio}, c {c:?}: {ours} vs dense {dense}"
+                        );
+                    }
+                    None => {
+                        none += 1;
+                        assert!(dense.is_infinite(), "a/b {ratio}, c {c:?}: missed {dense}");
+                    }
+                }
+            }
+        }
+        println!("a/b {ratio}: {found} centres with a far-side minimum, {none} without");
+        assert!(found > 20 && none > 20);
+    }
+}

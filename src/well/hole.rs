@@ -95,18 +95,8 @@ impl Shape {
             }
             Shape::Ellipse { a, b, .. } => {
                 let p = closest_point_on_ellipse(a, b, c);
-                let (dx, dy) = (p[0] - c[0], p[1] - c[1]);
                 let inside = (c[0] / a).powi(2) + (c[1] / b).powi(2) <= 1.0;
-                let d = (dx * dx + dy * dy).sqrt() * if inside { 1.0 } else { -1.0 };
-                let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));
-                let g = (gx * gx + gy * gy).sqrt();
-                let q = (a * p[1] / b).powi(2) + (b * p[0] / a).powi(2);
-                let kappa = a * b / q.powf(1.5);
-                WallGap {
-                    penetration: pipe_radius - d,
-                    normal: [gx / g, gy / g],
-                    curvature_factor: kappa / (1.0 - kappa * d),
-                }
+                ellipse_wall_gap(a, b, c, p, inside, pipe_radius)
             }
         }
     }
@@ -120,44 +110,26 @@ impl Shape {
         let Shape::Ellipse { a, b, .. } = *self else {
             return (first, None);
         };
-        // The other half: below the major axis if the nearest point is above it, and so on.
-        let above = first.normal[1] >= 0.0;
-        let (lo, hi) = if above {
-            (std::f64::consts::PI, 2.0 * std::f64::consts::PI)
-        } else {
-            (0.0, std::f64::consts::PI)
+        // The other half lies outside the inscribed circle |p| = b and beyond the major axis,
+        // so no point of it is nearer than the nearest of that region: most calls stop here.
+        let (cx, cy) = (c[0].abs(), c[1].abs());
+        let nearest_possible = if cx >= b { cy } else { (b - cx).hypot(cy) };
+        if nearest_possible >= pipe_radius {
+            return (first, None);
+        }
+        let Some([x, y]) = far_side_foot_point(a, b, cx, cy) else {
+            return (first, None);
         };
-        let d2 = |phi: f64| (a * phi.cos() - c[0]).powi(2) + (b * phi.sin() - c[1]).powi(2);
-        let n = 48;
-        let step = (hi - lo) / n as f64;
-        let (k, _) = (1..n)
-            .map(|k| (k, d2(lo + k as f64 * step)))
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-            .expect("samples");
-        let kphi = lo + k as f64 * step;
-        // A local minimum strictly inside the half (not a major-axis vertex shared with the other).
-        if !(d2(kphi) <= d2(kphi - step) && d2(kphi) <= d2(kphi + step)) {
-            return (first, None);
-        }
-        let phi = golden_minimum(&d2, kphi - step, kphi + step);
-        if phi <= lo + 1e-9 || phi >= hi - 1e-9 {
-            return (first, None);
-        }
-        let p = [a * phi.cos(), b * phi.sin()];
-        let d = d2(phi).sqrt();
+        // The nearest point keeps the signs of c (c_y = 0 counts as above); the far side's y
+        // has the other sign.
+        let sx = if c[0] < 0.0 { -1.0 } else { 1.0 };
+        let sy = if c[1] < 0.0 { 1.0 } else { -1.0 };
+        let p = [sx * x, sy * y];
+        let d = (p[0] - c[0]).hypot(p[1] - c[1]);
         if d >= pipe_radius {
             return (first, None);
         }
-        let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));
-        let g = (gx * gx + gy * gy).sqrt();
-        let q = (a * p[1] / b).powi(2) + (b * p[0] / a).powi(2);
-        let kappa = a * b / q.powf(1.5);
-        let second = WallGap {
-            penetration: pipe_radius - d,
-            normal: [gx / g, gy / g],
-            curvature_factor: kappa / (1.0 - kappa * d),
-        };
-        (first, Some(second))
+        (first, Some(ellipse_wall_gap(a, b, c, p, true, pipe_radius)))
     }
 
     /// Unit vectors of the shape's axes in the global frame, from the path frame.
@@ -174,30 +146,56 @@ impl Shape {
     }
 }
 
-/// The minimum of a unimodal f on [lo, hi] by golden-section search, to round-off.
-fn golden_minimum(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..80 {
-        if f1 < f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - r * (hi - lo);
-            f1 = f(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + r * (hi - lo);
-            f2 = f(x2);
-        }
-        if hi - lo < 1e-13 {
+/// The gap to the ellipse wall at its point p, seen from a pipe centred at c: the distance,
+/// the outward normal ∇(x²/a² + y²/b²)/|∇| and the curvature κ = ab/(a²y²/b² + b²x²/a²)^{3/2}.
+fn ellipse_wall_gap(a: f64, b: f64, c: [f64; 2], p: [f64; 2], inside: bool, rp: f64) -> WallGap {
+    let d = (p[0] - c[0]).hypot(p[1] - c[1]) * if inside { 1.0 } else { -1.0 };
+    let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));
+    let g = gx.hypot(gy);
+    let q = (a * p[1] / b).powi(2) + (b * p[0] / a).powi(2);
+    let kappa = a * b / (q * q.sqrt());
+    WallGap {
+        penetration: rp - d,
+        normal: [gx / g, gy / g],
+        curvature_factor: kappa / (1.0 - kappa * d),
+    }
+}
+
+/// For c = (x, y) with x, y ≥ 0, the local minimum of the distance to the ellipse's lower
+/// half, as (x, |y|) of the wall point, or None when there is none inside the half. The foot
+/// points of the normals from c are (a² x/(t + a²), b² y/(t + b²)); those below the axis and
+/// right of the minor axis have t ∈ (−a², −b²), where F(t) = (ax/(t+a²))² + (by/(t+b²))² − 1
+/// is convex with two roots exactly when c lies inside the evolute,
+/// (ax)^{2/3} + (by)^{2/3} < (a² − b²)^{2/3}. Walking the half from the vertex (a, 0) the
+/// distance first grows (c is above the axis), so the root nearer t = −b² is the minimum.
+/// With v = −b² − t it is found by Newton from v = b y, where F ≥ 0: F is convex and
+/// decreasing there, so the iterates rise monotonically to the root.
+fn far_side_foot_point(a: f64, b: f64, x: f64, y: f64) -> Option<[f64; 2]> {
+    let e2 = a * a - b * b;
+    let (ax, by) = (a * x, b * y);
+    if ax.cbrt().powi(2) + by.cbrt().powi(2) >= e2.cbrt().powi(2) {
+        return None;
+    }
+    if y == 0.0 {
+        // On the axis the two foot points are mirror images: t = −b², |y| from the curve.
+        let u = ax / e2;
+        return Some([a * u, b * (1.0 - u * u).sqrt()]);
+    }
+    let mut v = by;
+    for _ in 0..100 {
+        let (s, r) = (ax / (e2 - v), by / v);
+        let f = s * s + r * r - 1.0;
+        let df = 2.0 * (s * s / (e2 - v) - r * r / v);
+        let step = -f / df;
+        v += step;
+        if step.abs() <= 1e-15 * v {
             break;
         }
     }
-    0.5 * (lo + hi)
+    let p = [a * a * x / (e2 - v), b * b * y / v];
+    // Put the point back on the curve against round-off near a double root.
+    let k = ((p[0] / a).powi(2) + (p[1] / b).powi(2)).sqrt();
+    Some([p[0] / k, p[1] / k])
 }
 
 /// The point of the ellipse x²/a² + y²/b² = 1 (a ≥ b) nearest to `c` — the global minimum for

@@ -206,11 +206,11 @@ fn far_side_foot_point(a: f64, b: f64, x: f64, y: f64) -> Option<[f64; 2]> {
 pub fn closest_point_on_ellipse(a: f64, b: f64, c: [f64; 2]) -> [f64; 2] {
     let (x, y) = (c[0].abs(), c[1].abs());
     let (sx, sy) = (c[0].signum(), if c[1] < 0.0 { -1.0 } else { 1.0 });
+    let e2 = a * a - b * b;
     let p = if y == 0.0 {
         // On the major axis: an off-axis foot point exists while a x < a² − b².
-        let denom = a * a - b * b;
-        if a * x < denom {
-            let u = a * x / denom;
+        if a * x < e2 {
+            let u = a * x / e2;
             [a * u, b * (1.0 - u * u).sqrt()]
         } else {
             [a, 0.0]
@@ -218,48 +218,66 @@ pub fn closest_point_on_ellipse(a: f64, b: f64, c: [f64; 2]) -> [f64; 2] {
     } else if x == 0.0 {
         [0.0, b]
     } else {
-        let t = ellipse_root(a, b, x, y);
-        let p = [a * a * x / (t + a * a), b * b * y / (t + b * b)];
-        // Near the pole t → −b² round-off in t moves p off the curve; put it back.
+        let s = ellipse_root(a, b, x, y);
+        let p = [a * a * x / (s + e2), b * b * y / s];
+        // Against round-off where the root is ill-conditioned (c near the evolute's cusps).
         let k = ((p[0] / a).powi(2) + (p[1] / b).powi(2)).sqrt();
         [p[0] / k, p[1] / k]
     };
     [sx * p[0], sy * p[1]]
 }
 
-/// Root of F(t) for x, y > 0: F is convex and decreasing on (−b², ∞), bracketed by
-/// t_lo = −b² + b y (F ≥ 0) and t_hi = −b² + |(a x, b y)| (F ≤ 0).
+/// The root s = t + b² of F for x, y > 0, in (b y, |(a x, b y)|) where F goes from ≥ 0 to ≤ 0.
+/// Newton runs on G = (F + 1)^{-1/2} − 1, which has the same root but no pole: near s = 0,
+/// where centres close to the major axis put the root, G ≈ s/(b y) − 1 is nearly linear, while
+/// F's pole makes Newton creep. The variable s keeps that small root to full relative precision.
+/// The start is the better of s = b² (the centre on the wall) and the near-axis asymptote
+/// s = b y/√(1 − (a x/(a² − b²))²); steps that leave the bracket are replaced by bisection.
 fn ellipse_root(a: f64, b: f64, x: f64, y: f64) -> f64 {
-    let f = |t: f64| {
-        let (u, v) = (a * x / (t + a * a), b * y / (t + b * b));
-        (
-            u * u + v * v - 1.0,
-            -2.0 * (u * u / (t + a * a) + v * v / (t + b * b)),
-        )
+    let e2 = a * a - b * b;
+    let g = |s: f64| {
+        let (u, v) = (a * x / (s + e2), b * y / s);
+        let w = u * u + v * v;
+        let dw = -2.0 * (u * u / (s + e2) + v * v / s);
+        let r = w.sqrt();
+        (1.0 / r - 1.0, -0.5 * dw / (w * r))
     };
-    let mut lo = -b * b + b * y;
-    let mut hi = -b * b + (a * a * x * x + b * b * y * y).sqrt();
-    let mut t = lo;
+    let mut lo = b * y;
+    let mut hi = (a * a * x * x + b * b * y * y).sqrt();
+    let mut s = (b * b).clamp(lo, hi);
+    let mut gs = g(s);
+    let axis = (a * x / e2).powi(2);
+    if axis < 1.0 {
+        let near_axis = (b * y / (1.0 - axis).sqrt()).clamp(lo, hi);
+        let g_axis = g(near_axis);
+        if g_axis.0.abs() < gs.0.abs() {
+            (s, gs) = (near_axis, g_axis);
+        }
+    }
     for _ in 0..200 {
-        let (ft, dft) = f(t);
-        if ft == 0.0 {
-            return t;
+        let (gv, dg) = gs;
+        if gv == 0.0 {
+            return s;
         }
-        if ft > 0.0 {
-            lo = t
+        if gv < 0.0 {
+            lo = s
         } else {
-            hi = t
+            hi = s
         }
-        let newton = t - ft / dft;
-        let next = if newton > lo && newton < hi {
+        let step = -gv / dg;
+        if step.abs() <= 1e-15 * s {
+            return s + step;
+        }
+        let newton = s + step;
+        s = if newton > lo && newton < hi {
             newton
         } else {
             0.5 * (lo + hi)
         };
-        if (next - t).abs() <= 1e-15 * (1.0 + t.abs()) || hi - lo <= 1e-15 * (1.0 + t.abs()) {
-            return next;
+        if hi - lo <= 1e-15 * s {
+            return s;
         }
-        t = next;
+        gs = g(s);
     }
-    t
+    s
 }

@@ -49,9 +49,10 @@ fn run(sc: &Scenario, horizon: f64, contact: bool, reference: bool) -> Run {
     };
     let s = &sim.model.string;
     println!(
-        "[{label}] {} elements, {} unknowns, contact {}; steady start {start:.2} s",
+        "[{label}] {} elements, {} unknowns ({} matrix entries), contact {}; steady start {start:.2} s",
         s.elements.len(),
         s.pattern().n,
+        s.pattern().nnz(),
         if contact { "on" } else { "off" }
     );
     println!(

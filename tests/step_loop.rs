@@ -136,3 +136,34 @@ fn failing_step_is_halved_then_reported_with_state_kept() {
     assert_eq!(sim.hht.q(), &q[..]);
     assert_eq!(sim.hht.v(), &v[..]);
 }
+
+/// The forces the integrator commits, which the next step weighs by α, are the forces of the
+/// committed state: a fresh evaluation there agrees to 1e-6 of the largest force (measured
+/// 5e-8). Those of the state before the last Newton correction, committed as they were, are off
+/// by K Δq (3e-5 here), which kept the stiffest mode ringing at the tolerance.
+#[test]
+fn committed_forces_are_those_of_the_committed_state() {
+    use drillstring::solver::Dynamics;
+    let mut sim = running_simulation(HhtParams::default());
+    for _ in 0..300 {
+        sim.step(1e-4).unwrap();
+    }
+    let (q, v, a) = (
+        sim.hht.q().to_vec(),
+        sim.hht.v().to_vec(),
+        sim.hht.a().to_vec(),
+    );
+    let n = q.len();
+    let (mut inertia, mut forces) = (vec![0.0; n], vec![0.0; n]);
+    let t = sim.time();
+    sim.model
+        .evaluate(t, &q, &v, &a, &mut inertia, &mut forces, None);
+    let ff = sim.model.first_free();
+    let committed = sim.hht.forces();
+    let largest = forces[ff..].iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+    let err = (ff..n)
+        .map(|i| (forces[i] - committed[i]).abs())
+        .fold(0.0_f64, f64::max);
+    println!("committed forces vs the committed state: {err:.3e} of {largest:.3e} N");
+    assert!(err <= 1e-6 * largest, "{err:e} vs {largest:e}");
+}

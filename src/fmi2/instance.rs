@@ -53,7 +53,7 @@ pub type LogSink = Box<dyn FnMut(Status, &str, &str)>;
 
 /// Version of the serialized FMU state layout.
 const STATE_MAGIC: &[u8; 8] = b"DSFMUST\0";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 /// A saved FMU state: the instance's own fields and the run.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -4,6 +4,12 @@
 //! residual is I(q, q̇, q̈)_{n+1} + (1 + α) F_{n+1} − α F_n. The iteration matrix is factored only
 //! when Newton slows down (or the step size changes): the factorization is reused across
 //! iterations and steps.
+//!
+//! The committed F_{n+1}, which the next step weighs by α, is carried to the state after the
+//! last correction to first order (see [`Hht::step`]): the forces evaluated before that
+//! correction are off by K Δq, and fed back through α that error kept the stiffest mode (the
+//! bit's axial stretch, kHz) ringing at the tolerance, which cost a second iteration in a
+//! third of the steps.
 
 use super::{Dynamics, SparseLu, Tangent};
 
@@ -119,8 +125,17 @@ pub struct HhtState {
     pub a: Vec<f64>,
     pub inertia: Vec<f64>,
     pub forces: Vec<f64>,
-    /// Step size and values of the factored iteration matrix, if any.
-    pub matrix: Option<(f64, Vec<f64>)>,
+    /// The factored iteration matrix, if any.
+    pub matrix: Option<IterationMatrix>,
+}
+
+/// The iteration matrix S = ∂I/∂q̈ + γh ∂I/∂q̇ + βh² ∂I/∂q + (1 + α)(γh ∂F/∂q̇ + βh² ∂F/∂q) at
+/// the state it was assembled at, and the mass matrix M = ∂I/∂q̈ there.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct IterationMatrix {
+    pub h: f64,
+    pub values: Vec<f64>,
+    pub mass: Vec<f64>,
 }
 
 /// HHT-α integrator holding the state of one model.
@@ -130,7 +145,11 @@ pub struct Hht {
     snapshot: Committed,
     trial: Committed,
     rhs: Vec<f64>,
+    /// The residual the last correction solved for, and M Δa of that correction.
+    residual: Vec<f64>,
+    inertia_change: Vec<f64>,
     values: Vec<f64>,
+    mass: Vec<f64>,
     lu: SparseLu,
     /// Step size of the current factorization (NaN: none).
     lu_h: f64,
@@ -164,7 +183,10 @@ impl Hht {
             trial: state.clone(),
             state,
             rhs: vec![0.0; n - ff],
+            residual: vec![0.0; n - ff],
+            inertia_change: vec![0.0; n - ff],
             values: vec![0.0; pattern.nnz()],
+            mass: vec![0.0; pattern.nnz()],
             lu: SparseLu::new(&pattern).map_err(StepError::Linear)?,
             lu_h: f64::NAN,
             stats: StepStats::default(),
@@ -233,8 +255,11 @@ impl Hht {
             a: s.a.clone(),
             inertia: s.inertia.clone(),
             forces: s.forces.clone(),
-            matrix: (self.lu.is_factored() && self.lu_h.is_finite())
-                .then(|| (self.lu_h, self.values.clone())),
+            matrix: (self.lu.is_factored() && self.lu_h.is_finite()).then(|| IterationMatrix {
+                h: self.lu_h,
+                values: self.values.clone(),
+                mass: self.mass.clone(),
+            }),
         }
     }
 
@@ -250,13 +275,15 @@ impl Hht {
         }
         self.state.assign(saved.t, sizes);
         self.lu_h = f64::NAN;
-        if let Some((h, values)) = &saved.matrix {
-            if values.len() != self.values.len() {
+        if let Some(m) = &saved.matrix {
+            let n = self.values.len();
+            if m.values.len() != n || m.mass.len() != n {
                 return Err(StepError::Linear("saved matrix has the wrong size".into()));
             }
-            self.values.copy_from_slice(values);
+            self.values.copy_from_slice(&m.values);
+            self.mass.copy_from_slice(&m.mass);
             self.lu.factor(&self.values).map_err(StepError::Linear)?;
-            self.lu_h = *h;
+            self.lu_h = m.h;
         }
         Ok(())
     }
@@ -348,6 +375,25 @@ impl Hht {
                 &mut tr.forces,
                 tangent,
             );
+            if refactor {
+                // The same evaluation again for the mass matrix alone.
+                self.mass.fill(0.0);
+                model.evaluate(
+                    t1,
+                    &tr.q,
+                    &tr.v,
+                    &tr.a,
+                    &mut tr.inertia,
+                    &mut tr.forces,
+                    Some(Tangent {
+                        values: &mut self.mass,
+                        c_acc: 1.0,
+                        c_vel: 0.0,
+                        c_pos: 0.0,
+                        w: 0.0,
+                    }),
+                );
+            }
             let spent = clock.elapsed().as_secs_f64();
             if refactor {
                 self.stats.tangent_time += spent;
@@ -376,6 +422,7 @@ impl Hht {
                 self.lu_h = h;
             }
             let clock = std::time::Instant::now();
+            self.residual.copy_from_slice(&self.rhs);
             self.lu.solve(&mut self.rhs);
             self.stats.solve_time += clock.elapsed().as_secs_f64();
             let mut norm: f64 = 0.0;
@@ -393,6 +440,21 @@ impl Hht {
                 return Err(StepError::NonFinite { t: t1 });
             }
             if norm <= p.tol * scale {
+                // S Δa = r splits into the inertia change M Δa and (1 + α) ΔF: carry I and F
+                // (free rows) to the corrected state to first order. I's velocity and position
+                // terms (γh, βh² times the gyroscopic ones) are left in ΔF: O(h) of M Δa.
+                let clock = std::time::Instant::now();
+                // M is symmetric, so the gather-form Mᵀ Δa is M Δa.
+                self.lu.pattern().mul_vec_transposed(
+                    &self.mass,
+                    &self.rhs,
+                    &mut self.inertia_change,
+                );
+                self.stats.solve_time += clock.elapsed().as_secs_f64();
+                for (k, (r, di)) in self.residual.iter().zip(&self.inertia_change).enumerate() {
+                    tr.inertia[ff + k] += di;
+                    tr.forces[ff + k] += (r - di) / (1.0 + p.alpha);
+                }
                 tr.t = t1;
                 std::mem::swap(&mut self.state, &mut self.trial);
                 self.stats.steps += 1;

@@ -38,6 +38,18 @@ impl SparsePattern {
             }
         }
     }
+
+    /// y = Aᵀ x for values in this pattern: a dot product per column.
+    pub fn mul_vec_transposed(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
+        for (c, yc) in y.iter_mut().enumerate() {
+            let (lo, hi) = (self.col_ptr[c], self.col_ptr[c + 1]);
+            *yc = self.row_idx[lo..hi]
+                .iter()
+                .zip(&values[lo..hi])
+                .map(|(&r, v)| v * x[r])
+                .sum();
+        }
+    }
 }
 
 /// A reusable LU factorization for one sparsity pattern.
@@ -103,6 +115,10 @@ impl SparseLu {
             })?;
         self.factored = true;
         Ok(())
+    }
+
+    pub fn pattern(&self) -> &SparsePattern {
+        &self.pattern
     }
 
     pub fn is_factored(&self) -> bool {

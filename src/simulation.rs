@@ -336,8 +336,9 @@ impl Dynamics for Model {
                 el.add_inertia_force(&qe, &ve, &ae, &mut fi);
                 el.add_elastic_force(&qe, &mut fe);
             }
-            for i in 0..ELEMENT_DOFS {
-                fe[i] += (0..ELEMENT_DOFS).map(|j| c[(i, j)] * ve[j]).sum::<f64>();
+            let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
+            for (f, d) in fe.iter_mut().zip(damping.iter()) {
+                *f += d;
             }
             s.scatter(e, &fi, inertia);
             s.scatter(e, &fe, forces);

@@ -43,28 +43,31 @@ pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -
     let bb = dot(&b, &b);
     let ab = dot(&a, &b);
     let k = aa * bb - ab * ab;
-    let a3 = aa * aa * aa;
-    let kappa2 = k / a3;
+    // Reciprocals once: the gradient below would otherwise divide some thirty times.
+    let (inv_n, inv_aa) = (1.0 / n, 1.0 / aa);
+    let inv_a3 = inv_aa * inv_aa * inv_aa;
+    let kappa2 = k * inv_a3;
     let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
     let xs = dot(&b, &fr.t) + dot(&a, &fr.dt);
     let ys = dot(&b, &fr.n1) + dot(&a, &fr.dn1);
     let w = dot(&a, &fr.omega);
-    let rho2 = x * x + y * y;
-    let c = z / (n * rho2);
+    let inv_rho2 = 1.0 / (x * x + y * y);
+    let c = z * inv_n * inv_rho2;
     let qv = x * ys - y * xs;
-    let twist = u[6] + c * qv + w / n;
+    let twist = u[6] + c * qv + w * inv_n;
     let energy = 0.5 * (p.ea * eps * eps + p.ej * kappa2 + p.gj * twist * twist);
     let mut g = [0.0; 7];
     for i in 0..3 {
-        let d_eps = a[i] / n;
-        let d_k2_a = (2.0 * bb * a[i] - 2.0 * ab * b[i]) / a3 - 6.0 * k * a[i] / (a3 * aa);
-        let d_k2_b = (2.0 * aa * b[i] - 2.0 * ab * a[i]) / a3;
-        let grad_c = fr.n2[i] / (n * rho2)
-            - z * a[i] / (n * aa * rho2)
-            - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) / (n * rho2 * rho2);
+        let d_eps = a[i] * inv_n;
+        let d_k2_a =
+            (2.0 * bb * a[i] - 2.0 * ab * b[i]) * inv_a3 - 6.0 * k * a[i] * inv_a3 * inv_aa;
+        let d_k2_b = (2.0 * aa * b[i] - 2.0 * ab * a[i]) * inv_a3;
+        let grad_c = inv_n
+            * inv_rho2
+            * (fr.n2[i] - z * a[i] * inv_aa - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2);
         let dq_a = ys * fr.t[i] + x * fr.dn1[i] - xs * fr.n1[i] - y * fr.dt[i];
         let dq_b = x * fr.n1[i] - y * fr.t[i];
-        let dt_a = qv * grad_c + c * dq_a + fr.omega[i] / n - w * a[i] / (n * aa);
+        let dt_a = qv * grad_c + c * dq_a + (fr.omega[i] - w * a[i] * inv_aa) * inv_n;
         let dt_b = c * dq_b;
         g[i] = p.ea * eps * d_eps + 0.5 * p.ej * d_k2_a + p.gj * twist * dt_a;
         g[3 + i] = 0.5 * p.ej * d_k2_b + p.gj * twist * dt_b;

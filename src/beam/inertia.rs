@@ -127,14 +127,17 @@ impl Element {
             let d = dot(&a, &u);
             let aacc = dot(&a, &acc);
             let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
-            let rho2 = x * x + y * y;
-            let c = z / (n * rho2);
+            // Reciprocals once instead of a division per term.
+            let (inv_aa, inv_rho2) = (1.0 / aa, 1.0 / (x * x + y * y));
+            let inv_n_rho2 = inv_rho2 / n;
+            let c = z * inv_n_rho2;
             let h: [f64; 3] = std::array::from_fn(|i| x * fr.n1[i] - y * fr.t[i]);
             // ∇c = N2/(n ρ²) − z r'/(n³ ρ²) − 2 z (x T + y N1)/(n ρ⁴)
             let grad_c: [f64; 3] = std::array::from_fn(|i| {
-                fr.n2[i] / (n * rho2)
-                    - z * a[i] / (n * aa * rho2)
-                    - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) / (n * rho2 * rho2)
+                inv_n_rho2
+                    * (fr.n2[i]
+                        - z * a[i] * inv_aa
+                        - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2)
             });
             let gu = c * dot(&h, &u);
             let omega = v[3] + gu;
@@ -145,8 +148,9 @@ impl Element {
             let mut out = [0.0; 4];
             for i in 0..3 {
                 let diametral = id
-                    * ((acc[i] - a[i] * aacc / aa) / aa
-                        - 2.0 * d * (u[i] - a[i] * d / aa) / (aa * aa));
+                    * inv_aa
+                    * ((acc[i] - a[i] * aacc * inv_aa)
+                        - 2.0 * d * (u[i] - a[i] * d * inv_aa) * inv_aa);
                 let skew = h[i] * cu - grad_c[i] * hu + 2.0 * c * (fr.n1[i] * tu - fr.t[i] * n1u);
                 out[i] = diametral + ip * (omega_dot * c * h[i] + omega * skew);
             }

@@ -39,15 +39,21 @@ impl SparsePattern {
         }
     }
 
-    /// y = Aᵀ x for values in this pattern: a dot product per column.
+    /// y = Aᵀ x for values in this pattern: a dot product per column, in four independent
+    /// sums so that the additions do not wait on each other.
     pub fn mul_vec_transposed(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
         for (c, yc) in y.iter_mut().enumerate() {
             let (lo, hi) = (self.col_ptr[c], self.col_ptr[c + 1]);
-            *yc = self.row_idx[lo..hi]
-                .iter()
-                .zip(&values[lo..hi])
-                .map(|(&r, v)| v * x[r])
-                .sum();
+            let (rows, vals) = (&self.row_idx[lo..hi], &values[lo..hi]);
+            let mut acc = [0.0; 4];
+            for (r, v) in rows.chunks_exact(4).zip(vals.chunks_exact(4)) {
+                for j in 0..4 {
+                    acc[j] += v[j] * x[r[j]];
+                }
+            }
+            let tail = rows.len() - rows.len() % 4;
+            let rest: f64 = (tail..rows.len()).map(|k| vals[k] * x[rows[k]]).sum();
+            *yc = (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest;
         }
     }
 }

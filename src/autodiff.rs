@@ -37,7 +37,13 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn tanh(self) -> Self {
-        f64::tanh(self)
+        // Beyond 20, 1 − tanh < 2e-17 is below half an ulp of 1: libm returns ±1 exactly, and a
+        // pipe sliding on the wall (slip ≫ the regularization velocity) is always out here.
+        if self.abs() > 20.0 {
+            1.0_f64.copysign(self)
+        } else {
+            f64::tanh(self)
+        }
     }
     #[inline(always)]
     fn powf(self, e: f64) -> Self {
@@ -213,6 +219,15 @@ mod tests {
 
     fn f<S: Real>(x: &[S; 2]) -> S {
         x[0] * x[0] * x[1] / (x[1] + S::cst(2.0)).sqrt()
+    }
+
+    #[test]
+    fn tanh_saturates_exactly_as_libm() {
+        for k in 0..2000 {
+            let x = 19.0 + k as f64 * 0.01;
+            assert_eq!(Real::tanh(x), f64::tanh(x), "{x}");
+            assert_eq!(Real::tanh(-x), f64::tanh(-x), "{x}");
+        }
     }
 
     #[test]

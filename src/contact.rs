@@ -236,16 +236,11 @@ impl WallContact {
             for g in std::iter::once(gap).chain(second) {
                 let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
                 let reference = self.reference;
-                let Some((force, torque, k)) = wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
+                let Some((force, torque, [normal, friction], k)) =
+                    wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
                 else {
                     continue;
                 };
-                let n = sec.e1 * g.normal[0] + sec.e2 * g.normal[1];
-                let normal = -(force[0] * n.x + force[1] * n.y + force[2] * n.z);
-                let friction = (0..3)
-                    .map(|i| (force[i] + n[i] * normal).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
                 state.normal_force += normal;
                 state.friction_force += friction;
                 for (kk, &slot) in SLOTS.iter().enumerate() {
@@ -265,8 +260,9 @@ impl WallContact {
     }
 }
 
-/// The force and torque of one wall contact on a point, and −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) if
-/// `jacobian` gives (c_vel, c_pos); dual numbers only when a Jacobian (or the reference) is asked.
+/// The force and torque of one wall contact on a point, the normal and friction force magnitudes,
+/// and −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) if `jacobian` gives (c_vel, c_pos); dual numbers only when a
+/// Jacobian (or the reference) is asked.
 #[allow(clippy::too_many_arguments)]
 fn wall_load(
     p: &Point,
@@ -277,7 +273,7 @@ fn wall_load(
     par: &ContactParams,
     jacobian: Option<(f64, f64)>,
     reference: bool,
-) -> Option<([f64; 3], f64, Option<ElementMatrix>)> {
+) -> Option<([f64; 3], f64, [f64; 2], Option<ElementMatrix>)> {
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
     let vel = centre(&p.s, ve);
@@ -285,8 +281,8 @@ fn wall_load(
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
     if jacobian.is_none() && !reference {
         let n = [n3.x, n3.y, n3.z];
-        let (force, torque) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
-        return Some((force, torque, None));
+        let (force, torque, sizes) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
+        return Some((force, torque, sizes, None));
     }
     // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
     let x: [Dual<f64, 7>; 7] =
@@ -296,9 +292,10 @@ fn wall_load(
     let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
         Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
     });
-    let (force, torque) = contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
+    let (force, torque, sizes) =
+        contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
     let k = jacobian.map(|(c_vel, c_pos)| load_jacobian(p, &force, &torque, c_vel, c_pos));
-    Some((force.map(|f| f.re), torque.re, k))
+    Some((force.map(|f| f.re), torque.re, sizes, k))
 }
 
 /// Looks up the path frame and the hole section at the point's measured depth.
@@ -375,7 +372,8 @@ fn centre(s: &[f64; 4], qe: &ElementVector) -> [f64; 3] {
 
 /// The wall's force on the pipe centre and its torque about the pipe axis (DESIGN.md §3.3):
 /// F_n = k δ^e + c δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε) v_s/|v_s| with
-/// the contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n); torque r_p (n × F_f)·T.
+/// the contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n); torque r_p (n × F_f)·T. Also
+/// the magnitudes F_n and |F_f| = μ F_n tanh(|v_s|/v_ε).
 pub fn contact_load<S: Real>(
     delta: S,
     n: &[S; 3],
@@ -384,7 +382,7 @@ pub fn contact_load<S: Real>(
     axis: &[f64; 3],
     rp: f64,
     p: &ContactParams,
-) -> Option<([S; 3], S)> {
+) -> Option<([S; 3], S, [f64; 2])> {
     let ddot = dot(n, vel);
     let normal = S::cst(p.stiffness) * delta.powf(p.exponent) + S::cst(p.damping) * ddot;
     if normal.value() <= 0.0 {
@@ -400,15 +398,16 @@ pub fn contact_load<S: Real>(
     let x2 = dot(&slip, &slip);
     let eps = p.slip_velocity;
     // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
+    let x = x2.sqrt();
     let g = if x2.value() < (1e-4 * eps).powi(2) {
         (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
     } else {
-        let x = x2.sqrt();
         (x / S::cst(eps)).tanh() / x
     };
     let scale = -S::cst(p.friction) * normal * g;
     let friction: [S; 3] = slip.map(|v| v * scale);
     let force = std::array::from_fn(|i| friction[i] - n[i] * normal);
     let torque = S::cst(rp) * dot(&friction, &txn);
-    Some((force, torque))
+    let sizes = [normal.value(), -(scale * x).value()];
+    Some((force, torque, sizes))
 }

@@ -236,8 +236,13 @@ impl WallContact {
             for g in std::iter::once(gap).chain(second) {
                 let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
                 let reference = self.reference;
-                let Some((force, torque, [normal, friction], k)) =
-                    wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
+                let Some(PointLoad {
+                    force,
+                    torque,
+                    normal,
+                    friction,
+                    jacobian: k,
+                }) = wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
                 else {
                     continue;
                 };
@@ -260,9 +265,19 @@ impl WallContact {
     }
 }
 
-/// The force and torque of one wall contact on a point, the normal and friction force magnitudes,
-/// and −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) if `jacobian` gives (c_vel, c_pos); dual numbers only when a
-/// Jacobian (or the reference) is asked.
+/// One wall contact's load on a contact point.
+struct PointLoad {
+    force: [f64; 3],
+    torque: f64,
+    /// The magnitudes F_n and |F_f|.
+    normal: f64,
+    friction: f64,
+    /// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇), when asked.
+    jacobian: Option<ElementMatrix>,
+}
+
+/// The load of one wall contact on a point, with its Jacobian if `jacobian` gives (c_vel, c_pos);
+/// dual numbers only when a Jacobian (or the reference) is asked.
 #[allow(clippy::too_many_arguments)]
 fn wall_load(
     p: &Point,
@@ -273,7 +288,7 @@ fn wall_load(
     par: &ContactParams,
     jacobian: Option<(f64, f64)>,
     reference: bool,
-) -> Option<([f64; 3], f64, [f64; 2], Option<ElementMatrix>)> {
+) -> Option<PointLoad> {
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
     let vel = centre(&p.s, ve);
@@ -281,8 +296,15 @@ fn wall_load(
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
     if jacobian.is_none() && !reference {
         let n = [n3.x, n3.y, n3.z];
-        let (force, torque, sizes) = contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
-        return Some((force, torque, sizes, None));
+        let (force, torque, [normal, friction]) =
+            contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
+        return Some(PointLoad {
+            force,
+            torque,
+            normal,
+            friction,
+            jacobian: None,
+        });
     }
     // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
     let x: [Dual<f64, 7>; 7] =
@@ -292,10 +314,16 @@ fn wall_load(
     let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
         Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
     });
-    let (force, torque, sizes) =
+    let (force, torque, [normal_size, friction]) =
         contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
     let k = jacobian.map(|(c_vel, c_pos)| load_jacobian(p, &force, &torque, c_vel, c_pos));
-    Some((force.map(|f| f.re), torque.re, sizes, k))
+    Some(PointLoad {
+        force: force.map(|f| f.re),
+        torque: torque.re,
+        normal: normal_size,
+        friction,
+        jacobian: k,
+    })
 }
 
 /// Looks up the path frame and the hole section at the point's measured depth.

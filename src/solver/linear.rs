@@ -29,16 +29,6 @@ impl SparsePattern {
             .map(|k| lo + k)
     }
 
-    /// y = A x for values in this pattern.
-    pub fn mul_vec(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
-        y.fill(0.0);
-        for (c, &xc) in x.iter().enumerate() {
-            for k in self.col_ptr[c]..self.col_ptr[c + 1] {
-                y[self.row_idx[k]] += values[k] * xc;
-            }
-        }
-    }
-
     /// y = Aᵀ x for values in this pattern: a dot product per column, in four independent
     /// sums so that the additions do not wait on each other.
     pub fn mul_vec_transposed(&self, values: &[f64], x: &[f64], y: &mut [f64]) {

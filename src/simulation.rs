@@ -333,8 +333,7 @@ impl Dynamics for Model {
                 el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
                 el.add_elastic_force_dual(&qe, &mut fe);
             } else {
-                el.add_inertia_force(&qe, &ve, &ae, &mut fi);
-                el.add_elastic_force(&qe, &mut fe);
+                el.add_forces(&qe, &ve, &ae, &mut fi, &mut fe);
             }
             let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
             for (f, d) in fe.iter_mut().zip(damping.iter()) {

@@ -180,28 +180,30 @@ fn inertia_force_satisfies_power_balance() {
     );
 }
 
-/// The closed-form residual kernels equal the dual-number ones to round-off.
+/// The closed-form residual kernels, apart and fused in one pass, equal the dual-number ones
+/// to round-off (1e-12 of the largest entry).
 #[test]
 fn closed_form_forces_equal_the_dual_number_forces() {
     let (el, q, qd, qdd) = setup();
-    let (mut a, mut b) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    let (mut elastic, mut inertia) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    el.add_elastic_force_dual(&q, &mut elastic);
+    el.add_inertia_force_dual(&q, &qd, &qdd, &mut inertia);
+    let close = |name: &str, a: &ElementVector, b: &ElementVector| {
+        let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let err = a
+            .iter()
+            .zip(b)
+            .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+        assert!(err <= 1e-12 * scale, "{name}: {err:e} of {scale:e}");
+    };
+    let mut a = [0.0; ELEMENT_DOFS];
     el.add_elastic_force(&q, &mut a);
-    el.add_elastic_force_dual(&q, &mut b);
-    let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    assert!(
-        a.iter()
-            .zip(&b)
-            .all(|(x, y)| (x - y).abs() <= 1e-12 * scale),
-        "elastic"
-    );
-    let (mut a, mut b) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    close("elastic", &a, &elastic);
+    let mut a = [0.0; ELEMENT_DOFS];
     el.add_inertia_force(&q, &qd, &qdd, &mut a);
-    el.add_inertia_force_dual(&q, &qd, &qdd, &mut b);
-    let scale = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    assert!(
-        a.iter()
-            .zip(&b)
-            .all(|(x, y)| (x - y).abs() <= 1e-12 * scale),
-        "inertia"
-    );
+    close("inertia", &a, &inertia);
+    let (mut fi, mut fe) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    el.add_forces(&q, &qd, &qdd, &mut fi, &mut fe);
+    close("fused inertia", &fi, &inertia);
+    close("fused elastic", &fe, &elastic);
 }

@@ -2,7 +2,7 @@
 
 use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SectionProps,
-    THETA, interpolate, scatter,
+    Slope, THETA, interpolate, scatter,
 };
 use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
 
@@ -35,26 +35,31 @@ pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionPr
 /// ∂ε/∂r' = r'/|r'|; κ² = (A B − D²)/A³ with A = r'·r', B = r''·r'', D = r'·r''; κ_t = θ' + c q + w/n
 /// with c = z/(n ρ²), q = x y_s − y x_s, w = r'·Ω.
 pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -> (f64, [f64; 7]) {
-    let a = [u[0], u[1], u[2]];
-    let b = [u[3], u[4], u[5]];
-    let aa = dot(&a, &a);
-    let n = aa.sqrt();
-    let eps = n - 1.0;
-    let bb = dot(&b, &b);
-    let ab = dot(&a, &b);
+    let slope = Slope::new([u[0], u[1], u[2]], fr);
+    gradient(&slope, &[u[3], u[4], u[5]], u[6], fr, p)
+}
+
+/// [`strain_energy_gradient`] at a slope whose geometry is already known, with b = r'' and θ'.
+pub(super) fn gradient(
+    s: &Slope,
+    b: &[f64; 3],
+    twist_rate: f64,
+    fr: &GaussFrame,
+    p: &SectionProps,
+) -> (f64, [f64; 7]) {
+    let (a, aa, inv_aa, inv_n) = (&s.a, s.aa, s.inv_aa, s.inv_n);
+    let (x, y, c) = (s.x, s.y, s.c);
+    let eps = s.n - 1.0;
+    let bb = dot(b, b);
+    let ab = dot(a, b);
     let k = aa * bb - ab * ab;
-    // Reciprocals once: the gradient below would otherwise divide some thirty times.
-    let (inv_n, inv_aa) = (1.0 / n, 1.0 / aa);
     let inv_a3 = inv_aa * inv_aa * inv_aa;
     let kappa2 = k * inv_a3;
-    let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
-    let xs = dot(&b, &fr.t) + dot(&a, &fr.dt);
-    let ys = dot(&b, &fr.n1) + dot(&a, &fr.dn1);
-    let w = dot(&a, &fr.omega);
-    let inv_rho2 = 1.0 / (x * x + y * y);
-    let c = z * inv_n * inv_rho2;
+    let xs = dot(b, &fr.t) + dot(a, &fr.dt);
+    let ys = dot(b, &fr.n1) + dot(a, &fr.dn1);
+    let w = dot(a, &fr.omega);
     let qv = x * ys - y * xs;
-    let twist = u[6] + c * qv + w * inv_n;
+    let twist = twist_rate + c * qv + w * inv_n;
     let energy = 0.5 * (p.ea * eps * eps + p.ej * kappa2 + p.gj * twist * twist);
     let mut g = [0.0; 7];
     for i in 0..3 {
@@ -62,13 +67,9 @@ pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -
         let d_k2_a =
             (2.0 * bb * a[i] - 2.0 * ab * b[i]) * inv_a3 - 6.0 * k * a[i] * inv_a3 * inv_aa;
         let d_k2_b = (2.0 * aa * b[i] - 2.0 * ab * a[i]) * inv_a3;
-        let grad_c = inv_n
-            * inv_rho2
-            * (fr.n2[i] - z * a[i] * inv_aa - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2);
         let dq_a = ys * fr.t[i] + x * fr.dn1[i] - xs * fr.n1[i] - y * fr.dt[i];
-        let dq_b = x * fr.n1[i] - y * fr.t[i];
-        let dt_a = qv * grad_c + c * dq_a + (fr.omega[i] - w * a[i] * inv_aa) * inv_n;
-        let dt_b = c * dq_b;
+        let dt_a = qv * s.grad_c[i] + c * dq_a + (fr.omega[i] - w * a[i] * inv_aa) * inv_n;
+        let dt_b = c * s.h[i];
         g[i] = p.ea * eps * d_eps + 0.5 * p.ej * d_k2_a + p.gj * twist * dt_a;
         g[3 + i] = 0.5 * p.ej * d_k2_b + p.gj * twist * dt_b;
     }
@@ -86,7 +87,7 @@ impl GaussPoint {
     }
 
     /// Adds scale · Bᵀ g, with B = ∂u/∂q_e.
-    fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
+    pub(super) fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
         scatter(&self.ds, &g[0..3], scale, f);
         scatter(&self.dds, &g[3..6], scale, f);
         f[THETA[0]] -= scale * g[6] / le;

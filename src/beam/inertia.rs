@@ -7,7 +7,7 @@
 
 use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
-    SectionProps, THETA, interpolate, scatter,
+    SectionProps, Slope, THETA, interpolate, scatter,
 };
 use crate::autodiff::{Real, dot, dotc};
 
@@ -46,20 +46,26 @@ impl GaussPoint {
         qd: &ElementVector,
         qdd: &ElementVector,
     ) -> ([f64; 3], [f64; 4], [f64; 4]) {
-        let with_spin = |x: &ElementVector| {
-            let r = interpolate(&self.ds, x);
-            [
-                r[0],
-                r[1],
-                r[2],
-                self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]],
-            ]
-        };
-        (interpolate(&self.ds, q), with_spin(qd), with_spin(qdd))
+        (
+            interpolate(&self.ds, q),
+            self.with_spin(qd),
+            self.with_spin(qdd),
+        )
+    }
+
+    /// (r', θ) of a rate (q̇ or q̈) at this point.
+    pub(super) fn with_spin(&self, x: &ElementVector) -> [f64; 4] {
+        let r = interpolate(&self.ds, x);
+        [
+            r[0],
+            r[1],
+            r[2],
+            self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]],
+        ]
     }
 
     /// Adds scale · Bvᵀ f with Bv = ∂v/∂q̇_e.
-    fn scatter_rotary(&self, f: &[f64; 4], scale: f64, out: &mut ElementVector) {
+    pub(super) fn scatter_rotary(&self, f: &[f64; 4], scale: f64, out: &mut ElementVector) {
         scatter(&self.ds, &f[0..3], scale, out);
         out[THETA[0]] += scale * self.lin[0] * f[3];
         out[THETA[1]] += scale * self.lin[1] * f[3];
@@ -80,7 +86,12 @@ impl GaussPoint {
 }
 
 /// f = m v̇ + Σ_k ṙ'_k ∂_k m v − ½ [i < 3] vᵀ ∂_i m v, from m and its first derivatives dm[k].
-fn rotary_force(m: &Metric<f64>, dm: &[Metric<f64>; 3], v: &[f64; 4], vd: &[f64; 4]) -> [f64; 4] {
+fn rotary_force_from_metric(
+    m: &Metric<f64>,
+    dm: &[Metric<f64>; 3],
+    v: &[f64; 4],
+    vd: &[f64; 4],
+) -> [f64; 4] {
     std::array::from_fn(|i| {
         let mut f = 0.0;
         for j in 0..4 {
@@ -102,6 +113,39 @@ fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
         .sum()
 }
 
+/// The rotary inertia force per length at a Gauss point in closed form (see
+/// [`Element::add_inertia_force`]), with v = (ṙ', θ̇) and v̇ = (r̈', θ̈).
+pub(super) fn rotary_force(
+    s: &Slope,
+    v: &[f64; 4],
+    vd: &[f64; 4],
+    fr: &GaussFrame,
+    p: &SectionProps,
+) -> [f64; 4] {
+    let ip = p.polar_inertia;
+    let id = 0.5 * ip;
+    let (a, inv_aa, c, h, grad_c) = (&s.a, s.inv_aa, s.c, &s.h, &s.grad_c);
+    let u = [v[0], v[1], v[2]];
+    let acc = [vd[0], vd[1], vd[2]];
+    let d = dot(a, &u);
+    let aacc = dot(a, &acc);
+    let hu = dot(h, &u);
+    let omega = v[3] + c * hu;
+    let cu = dot(grad_c, &u);
+    let (tu, n1u) = (dot(&fr.t, &u), dot(&fr.n1, &u));
+    let omega_dot = vd[3] + c * dot(h, &acc) + hu * cu;
+    let mut out = [0.0; 4];
+    for i in 0..3 {
+        let diametral = id
+            * inv_aa
+            * ((acc[i] - a[i] * aacc * inv_aa) - 2.0 * d * (u[i] - a[i] * d * inv_aa) * inv_aa);
+        let skew = h[i] * cu - grad_c[i] * hu + 2.0 * c * (fr.n1[i] * tu - fr.t[i] * n1u);
+        out[i] = diametral + ip * (omega_dot * c * h[i] + omega * skew);
+    }
+    out[3] = ip * omega_dot;
+    out
+}
+
 impl Element {
     /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) to `f` (Eqs. 9, 11), in closed
     /// form: for the diametral part f = ρJ [P r̈'/A − 2D P ṙ'/A²] (A = |r'|², D = r'·ṙ',
@@ -115,47 +159,14 @@ impl Element {
         f: &mut ElementVector,
     ) {
         self.add_translational_inertia(qdd, f);
-        let ip = self.props.polar_inertia;
-        let id = 0.5 * ip;
         for g in &self.gauss {
-            let (a, v, vd) = g.rotary_state(q, qd, qdd);
-            let fr = &g.frame;
-            let u = [v[0], v[1], v[2]];
-            let acc = [vd[0], vd[1], vd[2]];
-            let aa = dot(&a, &a);
-            let n = aa.sqrt();
-            let d = dot(&a, &u);
-            let aacc = dot(&a, &acc);
-            let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
-            // Reciprocals once instead of a division per term.
-            let (inv_aa, inv_rho2) = (1.0 / aa, 1.0 / (x * x + y * y));
-            let inv_n_rho2 = inv_rho2 / n;
-            let c = z * inv_n_rho2;
-            let h: [f64; 3] = std::array::from_fn(|i| x * fr.n1[i] - y * fr.t[i]);
-            // ∇c = N2/(n ρ²) − z r'/(n³ ρ²) − 2 z (x T + y N1)/(n ρ⁴)
-            let grad_c: [f64; 3] = std::array::from_fn(|i| {
-                inv_n_rho2
-                    * (fr.n2[i]
-                        - z * a[i] * inv_aa
-                        - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2)
-            });
-            let gu = c * dot(&h, &u);
-            let omega = v[3] + gu;
-            let cu = dot(&grad_c, &u);
-            let hu = dot(&h, &u);
-            let (tu, n1u) = (dot(&fr.t, &u), dot(&fr.n1, &u));
-            let omega_dot = vd[3] + c * dot(&h, &acc) + hu * cu;
-            let mut out = [0.0; 4];
-            for i in 0..3 {
-                let diametral = id
-                    * inv_aa
-                    * ((acc[i] - a[i] * aacc * inv_aa)
-                        - 2.0 * d * (u[i] - a[i] * d * inv_aa) * inv_aa);
-                let skew = h[i] * cu - grad_c[i] * hu + 2.0 * c * (fr.n1[i] * tu - fr.t[i] * n1u);
-                out[i] = diametral + ip * (omega_dot * c * h[i] + omega * skew);
-            }
-            out[3] = ip * omega_dot;
-            g.scatter_rotary(&out, g.w, f);
+            let slope = Slope::new(interpolate(&g.ds, q), &g.frame);
+            let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
+            g.scatter_rotary(
+                &rotary_force(&slope, &v, &vd, &g.frame, &self.props),
+                g.w,
+                f,
+            );
         }
     }
 
@@ -174,7 +185,7 @@ impl Element {
             let md = rotary_metric(&crate::autodiff::seed1(&a), &g.frame, &self.props);
             let m = md.map(|r| r.map(|x: crate::autodiff::Dual<f64, 3>| x.re));
             let dm: [Metric<f64>; 3] = std::array::from_fn(|k| md.map(|r| r.map(|x| x.eps[k])));
-            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+            g.scatter_rotary(&rotary_force_from_metric(&m, &dm, &v, &vd), g.w, f);
         }
     }
 
@@ -205,7 +216,7 @@ impl Element {
             let ddm: [[Metric<f64>; 3]; 3] = std::array::from_fn(|l| {
                 std::array::from_fn(|kk| md.map(|r| r.map(|x| x.eps[l].eps[kk])))
             });
-            g.scatter_rotary(&rotary_force(&m, &dm, &v, &vd), g.w, f);
+            g.scatter_rotary(&rotary_force_from_metric(&m, &dm, &v, &vd), g.w, f);
             // ∂f/∂v
             let gyro = nalgebra::SMatrix::<f64, 4, 4>::from_fn(|i, l| {
                 let mut s = 0.0;
@@ -260,7 +271,7 @@ impl Element {
         t
     }
 
-    fn add_translational_inertia(&self, qdd: &ElementVector, f: &mut ElementVector) {
+    pub(super) fn add_translational_inertia(&self, qdd: &ElementVector, f: &mut ElementVector) {
         for (i, &si) in SLOTS.iter().enumerate() {
             for (j, &sj) in SLOTS.iter().enumerate() {
                 for d in 0..3 {

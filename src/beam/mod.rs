@@ -167,6 +167,77 @@ impl Element {
     }
 }
 
+/// What the elastic and the inertia kernel both need of the slope a = r' at a Gauss point: its
+/// components (x, y, z) in the path frame, |a|, and the twist coefficient c = z/(|a| ρ²) of
+/// ω_t = θ̇ + c h·ṙ' (ρ² = x² + y², h = x N1 − y T) with its gradient ∇c (DESIGN.md §3.1–3.2).
+struct Slope {
+    a: [f64; 3],
+    aa: f64,
+    n: f64,
+    inv_n: f64,
+    inv_aa: f64,
+    x: f64,
+    y: f64,
+    c: f64,
+    h: [f64; 3],
+    grad_c: [f64; 3],
+}
+
+impl Slope {
+    fn new(a: [f64; 3], fr: &GaussFrame) -> Self {
+        use crate::autodiff::dot;
+        let aa = dot(&a, &a);
+        let n = aa.sqrt();
+        let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
+        // Reciprocals once instead of a division per term.
+        let (inv_n, inv_aa, inv_rho2) = (1.0 / n, 1.0 / aa, 1.0 / (x * x + y * y));
+        let inv_n_rho2 = inv_n * inv_rho2;
+        // ∇c = N2/(n ρ²) − z a/(n³ ρ²) − 2 z (x T + y N1)/(n ρ⁴)
+        let grad_c = std::array::from_fn(|i| {
+            inv_n_rho2
+                * (fr.n2[i] - z * a[i] * inv_aa - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2)
+        });
+        Slope {
+            a,
+            aa,
+            n,
+            inv_n,
+            inv_aa,
+            x,
+            y,
+            c: z * inv_n_rho2,
+            h: std::array::from_fn(|i| x * fr.n1[i] - y * fr.t[i]),
+            grad_c,
+        }
+    }
+}
+
+impl Element {
+    /// Adds the inertia force (Eqs. 9, 11) to `fi` and the elastic force (Eq. 12) to `fe`, in
+    /// one pass over the Gauss points: the closed forms of [`Element::add_inertia_force`] and
+    /// [`Element::add_elastic_force`] sharing the slope's geometry.
+    pub fn add_forces(
+        &self,
+        q: &ElementVector,
+        qd: &ElementVector,
+        qdd: &ElementVector,
+        fi: &mut ElementVector,
+        fe: &mut ElementVector,
+    ) {
+        self.add_translational_inertia(qdd, fi);
+        for g in &self.gauss {
+            let slope = Slope::new(interpolate(&g.ds, q), &g.frame);
+            let b = interpolate(&g.dds, q);
+            let twist_rate = (q[THETA[1]] - q[THETA[0]]) / self.le;
+            let (_, grad) = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
+            g.scatter_strain(&grad, g.w, self.le, fe);
+            let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
+            let f = inertia::rotary_force(&slope, &v, &vd, &g.frame, &self.props);
+            g.scatter_rotary(&f, g.w, fi);
+        }
+    }
+}
+
 /// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
 #[inline(always)]
 fn interpolate(c: &[f64; 4], x: &ElementVector) -> [f64; 3] {

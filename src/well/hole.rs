@@ -81,16 +81,17 @@ impl Shape {
     pub fn gap(&self, c: [f64; 2], pipe_radius: f64) -> WallGap {
         match *self {
             Shape::Circle { radius } => {
-                let d = (c[0] * c[0] + c[1] * c[1]).sqrt();
-                let normal = if d > 0.0 {
-                    [c[0] / d, c[1] / d]
+                let d = norm2(c[0], c[1]);
+                let (normal, curvature_factor) = if d > 0.0 {
+                    let inv = 1.0 / d;
+                    ([c[0] * inv, c[1] * inv], inv)
                 } else {
-                    [1.0, 0.0]
+                    ([1.0, 0.0], 0.0)
                 };
                 WallGap {
                     penetration: pipe_radius + d - radius,
                     normal,
-                    curvature_factor: if d > 0.0 { 1.0 / d } else { 0.0 },
+                    curvature_factor,
                 }
             }
             Shape::Ellipse { a, b, .. } => {
@@ -113,7 +114,7 @@ impl Shape {
         // The other half lies outside the inscribed circle |p| = b and beyond the major axis,
         // so no point of it is nearer than the nearest of that region: most calls stop here.
         let (cx, cy) = (c[0].abs(), c[1].abs());
-        let nearest_possible = if cx >= b { cy } else { (b - cx).hypot(cy) };
+        let nearest_possible = if cx >= b { cy } else { norm2(b - cx, cy) };
         if nearest_possible >= pipe_radius {
             return (first, None);
         }
@@ -125,7 +126,7 @@ impl Shape {
         let sx = if c[0] < 0.0 { -1.0 } else { 1.0 };
         let sy = if c[1] < 0.0 { 1.0 } else { -1.0 };
         let p = [sx * x, sy * y];
-        let d = (p[0] - c[0]).hypot(p[1] - c[1]);
+        let d = norm2(p[0] - c[0], p[1] - c[1]);
         if d >= pipe_radius {
             return (first, None);
         }
@@ -146,12 +147,17 @@ impl Shape {
     }
 }
 
+/// |(x, y)| without hypot's care for overflow (lengths here are metres), several times cheaper.
+fn norm2(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
+}
+
 /// The gap to the ellipse wall at its point p, seen from a pipe centred at c: the distance,
 /// the outward normal ∇(x²/a² + y²/b²)/|∇| and the curvature κ = ab/(a²y²/b² + b²x²/a²)^{3/2}.
 fn ellipse_wall_gap(a: f64, b: f64, c: [f64; 2], p: [f64; 2], inside: bool, rp: f64) -> WallGap {
-    let d = (p[0] - c[0]).hypot(p[1] - c[1]) * if inside { 1.0 } else { -1.0 };
+    let d = norm2(p[0] - c[0], p[1] - c[1]) * if inside { 1.0 } else { -1.0 };
     let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));
-    let g = gx.hypot(gy);
+    let g = norm2(gx, gy);
     let q = (a * p[1] / b).powi(2) + (b * p[0] / a).powi(2);
     let kappa = a * b / (q * q.sqrt());
     WallGap {

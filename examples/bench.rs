@@ -1,10 +1,13 @@
-//! Benchmark: the paper's full model (embedded scenario: Table 1 string, near-vertical well,
-//! casing and open hole, wall contact, bit law) started in steady drilling at 60 rpm, 100 kN,
-//! 3.5 mm/s, integrated at the scenario's internal step (0.1 ms). Prints steps/s, wall seconds
-//! per simulated second and the share of time in residual, tangent, factorization and solve.
+//! Benchmark: the paper's full model, Case II by default (resources/case2.json: Table 1 string,
+//! near-vertical well, casing, open hole with the elliptical bottom 150 m, wall contact, bit law)
+//! started in steady drilling at 60 rpm, 100 kN, 3.5 mm/s, integrated at the scenario's internal
+//! step (0.1 ms). Prints steps/s, wall seconds per simulated second and the share of time in
+//! residual, tangent, factorization and solve.
 //!
 //! cargo run --release --example bench [simulated seconds, default 1] [--case FILE]
 //!     [--no-contact] [--compare]
+//!
+//! `--case resources/default_scenario.json` runs Case I (circular hole).
 //!
 //! --compare also runs the unoptimised reference kernels (dual-number element and contact
 //! forces, sections looked up every step) over the same horizon and reports the speed-up and
@@ -85,10 +88,12 @@ fn main() {
     let horizon: f64 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(1.0);
     let contact = !args.iter().any(|a| a == "--no-contact");
     let compare = args.iter().any(|a| a == "--compare");
-    let sc = match args.iter().position(|a| a == "--case") {
-        Some(i) => Scenario::from_file(std::path::Path::new(&args[i + 1])).expect("scenario"),
-        None => Scenario::paper(),
+    let case = match args.iter().position(|a| a == "--case") {
+        Some(i) => std::path::PathBuf::from(&args[i + 1]),
+        None => std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/case2.json"),
     };
+    let sc = Scenario::from_file(&case).expect("scenario");
+    println!("scenario {}", case.display());
     let fast = run(&sc, horizon, contact, false);
     if !compare {
         return;

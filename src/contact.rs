@@ -49,10 +49,9 @@ pub struct ContactState {
     pub friction_force: f64,
 }
 
-/// A contact point: where on which element, and the hole geometry under it for this step.
+/// A contact point: where on its element, and the hole geometry under it for this step.
 #[derive(Clone, Debug)]
 struct Point {
-    element: usize,
     s: [f64; 4],
     lin: [f64; 2],
     md: f64,
@@ -84,6 +83,8 @@ pub struct WallContact {
     pub reference: bool,
     hole: Hole,
     points: Vec<Point>,
+    /// The points of each element, a range of `points`.
+    element_points: Vec<std::ops::Range<usize>>,
     states: Vec<ContactState>,
     /// Per point, the largest normal force, friction force and penetration recorded so far.
     maxima: Vec<[f64; 3]>,
@@ -93,13 +94,14 @@ impl WallContact {
     pub fn new(string: &DrillString, hole: Hole, params: ContactParams) -> Self {
         let n = params.points_per_element.max(1);
         let mut points = Vec::new();
+        let mut element_points = Vec::with_capacity(string.elements.len());
         for (e, el) in string.elements.iter().enumerate() {
+            let start = points.len();
             let first = if e == 0 { 0 } else { 1 };
             for k in first..=n {
                 let xi = -1.0 + 2.0 * k as f64 / n as f64;
                 let (s, _, _) = hermite(xi, el.le);
                 points.push(Point {
-                    element: e,
                     s,
                     lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
                     md: string.node_md[e] + (1.0 + xi) * el.le / 2.0,
@@ -109,6 +111,7 @@ impl WallContact {
                     section: None,
                 });
             }
+            element_points.push(start..points.len());
         }
         let states = vec![ContactState::default(); points.len()];
         let maxima = vec![[0.0, 0.0, f64::MIN]; points.len()];
@@ -119,6 +122,7 @@ impl WallContact {
             reference: false,
             hole,
             points,
+            element_points,
             states,
         }
     }
@@ -192,14 +196,16 @@ impl WallContact {
     /// Tracks each point's measured depth and the hole section under it (start of a step): a
     /// point that moved less than `slack` along the hole keeps its section.
     pub fn update_geometry(&mut self, string: &DrillString, path: &WellPath, q: &[f64]) {
-        for p in &mut self.points {
-            let qe = string.gather(p.element, q);
-            let r = Vec3::from(centre(&p.s, &qe));
-            if p.tracked && (r - p.origin).dot(&p.axis).abs() < self.slack {
-                continue;
+        for (e, range) in self.element_points.iter().enumerate() {
+            let qe = string.gather(e, q);
+            for p in &mut self.points[range.clone()] {
+                let r = Vec3::from(centre(&p.s, &qe));
+                if p.tracked && (r - p.origin).dot(&p.axis).abs() < self.slack {
+                    continue;
+                }
+                p.md = path.project_near(&r, p.md);
+                locate(p, &self.hole, path);
             }
-            p.md = path.project_near(&r, p.md);
-            locate(p, &self.hole, path);
         }
     }
 
@@ -214,53 +220,59 @@ impl WallContact {
         mut tangent: Option<(&mut [f64], f64, f64)>,
     ) {
         let par = self.params;
-        for (p, state) in self.points.iter().zip(self.states.iter_mut()) {
-            *state = ContactState {
-                md: p.md,
-                ..ContactState::default()
-            };
-            let Some(sec) = &p.section else { continue };
-            let el = &string.elements[p.element];
-            let rp = el.props.outer_radius;
-            let qe = string.gather(p.element, q);
-            let r = Vec3::from(centre(&p.s, &qe));
-            let d = r - sec.origin;
-            let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
-            let (gap, second) = sec.shape.gaps(c, rp);
-            state.penetration = gap.penetration;
-            if gap.penetration <= 0.0 {
-                continue;
-            }
-            let ve = string.gather(p.element, v);
+        let reference = self.reference;
+        // Points come element by element: gather and scatter once per element.
+        for (e, range) in self.element_points.iter().enumerate() {
+            let points = &self.points[range.clone()];
+            let states = &mut self.states[range.clone()];
+            let rp = string.elements[e].props.outer_radius;
+            let qe = string.gather(e, q);
+            let mut ve = None;
             let mut fe = [0.0; ELEMENT_DOFS];
-            for g in std::iter::once(gap).chain(second) {
-                let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
-                let reference = self.reference;
-                let Some(PointLoad {
-                    force,
-                    torque,
-                    normal,
-                    friction,
-                    jacobian: k,
-                }) = wall_load(p, sec, &g, &ve, rp, &par, jac, reference)
-                else {
-                    continue;
+            for (p, state) in points.iter().zip(states) {
+                *state = ContactState {
+                    md: p.md,
+                    ..ContactState::default()
                 };
-                state.normal_force += normal;
-                state.friction_force += friction;
-                for (kk, &slot) in SLOTS.iter().enumerate() {
-                    for i in 0..3 {
-                        fe[slot + i] -= p.s[kk] * force[i];
+                let Some(sec) = &p.section else { continue };
+                let d = Vec3::from(centre(&p.s, &qe)) - sec.origin;
+                let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
+                let (gap, second) = sec.shape.gaps(c, rp);
+                state.penetration = gap.penetration;
+                if gap.penetration <= 0.0 {
+                    continue;
+                }
+                let ve = ve.get_or_insert_with(|| string.gather(e, v));
+                for g in std::iter::once(gap).chain(second) {
+                    let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
+                    let Some(PointLoad {
+                        force,
+                        torque,
+                        normal,
+                        friction,
+                        jacobian: k,
+                    }) = wall_load(p, sec, &g, ve, rp, &par, jac, reference)
+                    else {
+                        continue;
+                    };
+                    state.normal_force += normal;
+                    state.friction_force += friction;
+                    for (kk, &slot) in SLOTS.iter().enumerate() {
+                        for i in 0..3 {
+                            fe[slot + i] -= p.s[kk] * force[i];
+                        }
+                    }
+                    for m in 0..2 {
+                        fe[THETA[m]] -= p.lin[m] * torque;
+                    }
+                    if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k) {
+                        string.scatter_matrix(e, &k, values);
                     }
                 }
-                for m in 0..2 {
-                    fe[THETA[m]] -= p.lin[m] * torque;
-                }
-                if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k) {
-                    string.scatter_matrix(p.element, &k, values);
-                }
             }
-            string.scatter(p.element, &fe, forces);
+            if ve.is_some() {
+                string.scatter(e, &fe, forces);
+            }
         }
     }
 }

@@ -64,14 +64,20 @@ fn run(sc: &Scenario, horizon: f64, contact: bool, reference: bool) -> Run {
         wall / horizon
     );
     let share = |x: f64| 100.0 * x / wall;
-    let other = wall - st.residual_time - st.tangent_time - st.factor_time - st.solve_time;
+    let other = wall
+        - st.residual_time
+        - st.tangent_time
+        - st.factor_time
+        - st.solve_time
+        - st.force_update_time;
     println!(
         "[{label}] time: residual {:.1} %, tangent {:.1} %, factorization {:.1} %, solve {:.1} %, \
-         other (predictor, updates, geometry, outputs) {:.1} %",
+         force update M Δa {:.1} %, other (predictor, updates, geometry, outputs) {:.1} %",
         share(st.residual_time),
         share(st.tangent_time),
         share(st.factor_time),
         share(st.solve_time),
+        share(st.force_update_time),
         share(other)
     );
     println!(

@@ -84,6 +84,8 @@ pub struct StepStats {
     pub tangent_time: f64,
     pub factor_time: f64,
     pub solve_time: f64,
+    /// Carrying the committed forces to the corrected state (the product M Δa).
+    pub force_update_time: f64,
 }
 
 /// A committed state: time, coordinates, velocities, accelerations and the forces F at that time.
@@ -400,12 +402,15 @@ impl Hht {
             } else {
                 self.stats.residual_time += spent;
             }
-            for (k, r) in self.rhs.iter_mut().enumerate() {
+            let mut finite = true;
+            for (k, (r, kept)) in self.rhs.iter_mut().zip(&mut self.residual).enumerate() {
                 let i = ff + k;
                 *r = -(tr.inertia[i] + (1.0 + p.alpha) * tr.forces[i]
                     - p.alpha * self.state.forces[i]);
+                *kept = *r;
+                finite &= r.is_finite();
             }
-            if self.rhs.iter().any(|x| !x.is_finite()) {
+            if !finite {
                 self.fail();
                 return Err(StepError::NonFinite { t: t1 });
             }
@@ -422,7 +427,6 @@ impl Hht {
                 self.lu_h = h;
             }
             let clock = std::time::Instant::now();
-            self.residual.copy_from_slice(&self.rhs);
             self.lu.solve(&mut self.rhs);
             self.stats.solve_time += clock.elapsed().as_secs_f64();
             let mut norm: f64 = 0.0;
@@ -450,7 +454,7 @@ impl Hht {
                     &self.rhs,
                     &mut self.inertia_change,
                 );
-                self.stats.solve_time += clock.elapsed().as_secs_f64();
+                self.stats.force_update_time += clock.elapsed().as_secs_f64();
                 for (k, (r, di)) in self.residual.iter().zip(&self.inertia_change).enumerate() {
                     tr.inertia[ff + k] += di;
                     tr.forces[ff + k] += (r - di) / (1.0 + p.alpha);

@@ -100,6 +100,12 @@ struct Committed {
 }
 
 impl Committed {
+    /// The model's I and F at this state's (q, q̇, q̈) and time t, and the matrix if asked.
+    fn evaluate(&mut self, model: &mut dyn Dynamics, t: f64, tangent: Option<Tangent<'_>>) {
+        let s = self;
+        model.evaluate(t, &s.q, &s.v, &s.a, &mut s.inertia, &mut s.forces, tangent);
+    }
+
     /// Copies another state of the same size without allocating.
     fn copy_from(&mut self, o: &Committed) {
         self.assign(o.t, [&o.q, &o.v, &o.a, &o.inertia, &o.forces]);
@@ -197,13 +203,9 @@ impl Hht {
         // I is linear in q̈: one solve with the mass matrix gives the consistent accelerations.
         hht.values.fill(0.0);
         let s = &mut hht.state;
-        model.evaluate(
+        s.evaluate(
+            model,
             t0,
-            &s.q,
-            &s.v,
-            &s.a,
-            &mut s.inertia,
-            &mut s.forces,
             Some(Tangent {
                 values: &mut hht.values,
                 c_acc: 1.0,
@@ -222,7 +224,7 @@ impl Hht {
             return Err(StepError::NonFinite { t: t0 });
         }
         // The inertia force with these accelerations, for the reactions at t0.
-        model.evaluate(t0, &s.q, &s.v, &s.a, &mut s.inertia, &mut s.forces, None);
+        s.evaluate(model, t0, None);
         Ok(hht)
     }
 
@@ -368,25 +370,13 @@ impl Hht {
                 None
             };
             let clock = std::time::Instant::now();
-            model.evaluate(
-                t1,
-                &tr.q,
-                &tr.v,
-                &tr.a,
-                &mut tr.inertia,
-                &mut tr.forces,
-                tangent,
-            );
+            tr.evaluate(model, t1, tangent);
             if refactor {
                 // The same evaluation again for the mass matrix alone.
                 self.mass.fill(0.0);
-                model.evaluate(
+                tr.evaluate(
+                    model,
                     t1,
-                    &tr.q,
-                    &tr.v,
-                    &tr.a,
-                    &mut tr.inertia,
-                    &mut tr.forces,
                     Some(Tangent {
                         values: &mut self.mass,
                         c_acc: 1.0,

@@ -221,6 +221,7 @@ impl WallContact {
     ) {
         let par = self.params;
         let reference = self.reference;
+        let mut k = tangent.as_ref().map(|_| ElementMatrix::zeros());
         // Points come element by element: gather and scatter once per element.
         for (e, range) in self.element_points.iter().enumerate() {
             let points = &self.points[range.clone()];
@@ -244,13 +245,15 @@ impl WallContact {
                 }
                 let ve = ve.get_or_insert_with(|| string.gather(e, v));
                 for g in std::iter::once(gap).chain(second) {
-                    let jac = tangent.as_mut().map(|(_, c_vel, c_pos)| (*c_vel, *c_pos));
+                    let jac = tangent
+                        .as_ref()
+                        .zip(k.as_mut())
+                        .map(|((_, c_vel, c_pos), k)| (*c_vel, *c_pos, k));
                     let Some(PointLoad {
                         force,
                         torque,
                         normal,
                         friction,
-                        jacobian: k,
                     }) = wall_load(p, sec, &g, ve, rp, &par, jac, reference)
                     else {
                         continue;
@@ -265,8 +268,8 @@ impl WallContact {
                     for m in 0..2 {
                         fe[THETA[m]] -= p.lin[m] * torque;
                     }
-                    if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k) {
-                        string.scatter_matrix(e, &k, values);
+                    if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k.as_ref()) {
+                        string.scatter_matrix(e, k, values);
                     }
                 }
             }
@@ -284,12 +287,11 @@ struct PointLoad {
     /// The magnitudes F_n and |F_f|.
     normal: f64,
     friction: f64,
-    /// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇), when asked.
-    jacobian: Option<ElementMatrix>,
 }
 
-/// The load of one wall contact on a point, with its Jacobian if `jacobian` gives (c_vel, c_pos);
-/// dual numbers only when a Jacobian (or the reference) is asked.
+/// The load of one wall contact on a point; −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) into the matrix if
+/// `jacobian` gives (c_vel, c_pos, matrix). Dual numbers only when a Jacobian (or the reference)
+/// is asked; the matrix is kept out of the returned load, which is copied per contact.
 #[allow(clippy::too_many_arguments)]
 fn wall_load(
     p: &Point,
@@ -298,7 +300,7 @@ fn wall_load(
     ve: &ElementVector,
     rp: f64,
     par: &ContactParams,
-    jacobian: Option<(f64, f64)>,
+    jacobian: Option<(f64, f64, &mut ElementMatrix)>,
     reference: bool,
 ) -> Option<PointLoad> {
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
@@ -315,7 +317,6 @@ fn wall_load(
             torque,
             normal,
             friction,
-            jacobian: None,
         });
     }
     // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
@@ -328,13 +329,14 @@ fn wall_load(
     });
     let (force, torque, [normal_size, friction]) =
         contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
-    let k = jacobian.map(|(c_vel, c_pos)| load_jacobian(p, &force, &torque, c_vel, c_pos));
+    if let Some((c_vel, c_pos, k)) = jacobian {
+        load_jacobian(p, &force, &torque, c_vel, c_pos, k);
+    }
     Some(PointLoad {
         force: force.map(|f| f.re),
         torque: torque.re,
         normal: normal_size,
         friction,
-        jacobian: k,
     })
 }
 
@@ -356,14 +358,16 @@ fn locate(p: &mut Point, hole: &Hole, path: &WellPath) {
     });
 }
 
-/// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇).
+/// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇),
+/// written over `k`.
 fn load_jacobian(
     p: &Point,
     force: &[Dual<f64, 7>; 3],
     torque: &Dual<f64, 7>,
     c_vel: f64,
     c_pos: f64,
-) -> ElementMatrix {
+    k: &mut ElementMatrix,
+) {
     // Rows: the 3 force components and the torque; columns: ∂/∂(r, ṙ, θ̇).
     let row = |i: usize| if i < 3 { force[i].eps } else { torque.eps };
     let row_weight = |dof: usize| -> Option<(usize, f64)> {
@@ -372,7 +376,7 @@ fn load_jacobian(
         }
         THETA.iter().position(|&t| t == dof).map(|m| (3, p.lin[m]))
     };
-    let mut k = ElementMatrix::zeros();
+    k.fill(0.0);
     for a in 0..ELEMENT_DOFS {
         let Some((i, wa)) = row_weight(a) else {
             continue;
@@ -391,7 +395,6 @@ fn load_jacobian(
             k[(a, b)] = -wa * wb * d;
         }
     }
-    k
 }
 
 /// Σ du_i c_i: a linear form in the position duals.

@@ -1,8 +1,8 @@
 //! Strain energy, elastic force and stiffness of the element (DESIGN.md §3.1–3.2, paper Eqs. 10, 12).
 
 use super::{
-    ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SectionProps,
-    Slope, THETA, interpolate, scatter,
+    ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
+    SectionProps, Slope, THETA, interpolate,
 };
 use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
 
@@ -87,11 +87,18 @@ impl GaussPoint {
     }
 
     /// Adds scale · Bᵀ g, with B = ∂u/∂q_e.
+    #[inline]
     pub(super) fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
-        scatter(&self.ds, &g[0..3], scale, f);
-        scatter(&self.dds, &g[3..6], scale, f);
-        f[THETA[0]] -= scale * g[6] / le;
-        f[THETA[1]] += scale * g[6] / le;
+        // r' and r'' terms of each slot in one pass over f.
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            let (a, b) = (scale * self.ds[k], scale * self.dds[k]);
+            for i in 0..3 {
+                f[slot + i] += a * g[i] + b * g[3 + i];
+            }
+        }
+        let t = scale * g[6] / le;
+        f[THETA[0]] -= t;
+        f[THETA[1]] += t;
     }
 
     /// B = ∂u/∂q_e (7×14).

@@ -11,7 +11,7 @@
 //! bit's axial stretch, kHz) ringing at the tolerance, which cost a second iteration in a
 //! third of the steps.
 
-use super::{Dynamics, SparseLu, Tangent};
+use super::{ColumnRuns, Dynamics, SparseLu, Tangent};
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,6 +158,7 @@ pub struct Hht {
     inertia_change: Vec<f64>,
     values: Vec<f64>,
     mass: Vec<f64>,
+    runs: ColumnRuns,
     lu: SparseLu,
     /// Step size of the current factorization (NaN: none).
     lu_h: f64,
@@ -195,6 +196,7 @@ impl Hht {
             inertia_change: vec![0.0; n - ff],
             values: vec![0.0; pattern.nnz()],
             mass: vec![0.0; pattern.nnz()],
+            runs: ColumnRuns::new(&pattern),
             lu: SparseLu::new(&pattern).map_err(StepError::Linear)?,
             lu_h: f64::NAN,
             stats: StepStats::default(),
@@ -439,11 +441,8 @@ impl Hht {
                 // terms (γh, βh² times the gyroscopic ones) are left in ΔF: O(h) of M Δa.
                 let clock = std::time::Instant::now();
                 // M is symmetric, so the gather-form Mᵀ Δa is M Δa.
-                self.lu.pattern().mul_vec_transposed(
-                    &self.mass,
-                    &self.rhs,
-                    &mut self.inertia_change,
-                );
+                self.runs
+                    .mul_vec_transposed(&self.mass, &self.rhs, &mut self.inertia_change);
                 self.stats.force_update_time += clock.elapsed().as_secs_f64();
                 for (k, (r, di)) in self.residual.iter().zip(&self.inertia_change).enumerate() {
                     tr.inertia[ff + k] += di;

@@ -28,24 +28,63 @@ impl SparsePattern {
             .ok()
             .map(|k| lo + k)
     }
+}
 
-    /// y = Aᵀ x for values in this pattern: a dot product per column, in four independent
-    /// sums so that the additions do not wait on each other.
-    pub fn mul_vec_transposed(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
-        for (c, yc) in y.iter_mut().enumerate() {
-            let (lo, hi) = (self.col_ptr[c], self.col_ptr[c + 1]);
-            let (rows, vals) = (&self.row_idx[lo..hi], &values[lo..hi]);
-            let mut acc = [0.0; 4];
-            for (r, v) in rows.chunks_exact(4).zip(vals.chunks_exact(4)) {
-                for j in 0..4 {
-                    acc[j] += v[j] * x[r[j]];
+/// A pattern's columns as runs of consecutive rows. A banded matrix (each node couples to its
+/// neighbours only) has one or two runs per column, so products over runs are dense dot
+/// products instead of an index load per entry.
+#[derive(Clone, Debug)]
+pub struct ColumnRuns {
+    col_ptr: Vec<usize>,
+    /// (first row, position of its value, length).
+    runs: Vec<(usize, usize, usize)>,
+}
+
+impl ColumnRuns {
+    pub fn new(p: &SparsePattern) -> Self {
+        let mut col_ptr = vec![0];
+        let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+        for c in 0..p.n {
+            let first = runs.len();
+            for k in p.col_ptr[c]..p.col_ptr[c + 1] {
+                let row = p.row_idx[k];
+                let extends = runs.len() > first && {
+                    let (r0, _, len) = runs[runs.len() - 1];
+                    r0 + len == row
+                };
+                match runs.last_mut() {
+                    Some((_, _, len)) if extends => *len += 1,
+                    _ => runs.push((row, k, 1)),
                 }
             }
-            let tail = rows.len() - rows.len() % 4;
-            let rest: f64 = (tail..rows.len()).map(|k| vals[k] * x[rows[k]]).sum();
-            *yc = (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest;
+            col_ptr.push(runs.len());
+        }
+        ColumnRuns { col_ptr, runs }
+    }
+
+    /// y = Aᵀ x for values in the pattern the runs were made from.
+    pub fn mul_vec_transposed(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
+        for (c, yc) in y.iter_mut().enumerate() {
+            let runs = &self.runs[self.col_ptr[c]..self.col_ptr[c + 1]];
+            *yc = runs
+                .iter()
+                .map(|&(row, k, len)| dot(&values[k..k + len], &x[row..row + len]))
+                .sum();
         }
     }
+}
+
+/// a·b in four independent sums, so that the additions do not wait on each other.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    for (u, v) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+        for j in 0..4 {
+            acc[j] += u[j] * v[j];
+        }
+    }
+    let tail = a.len() - a.len() % 4;
+    let rest: f64 = a[tail..].iter().zip(&b[tail..]).map(|(u, v)| u * v).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
 }
 
 /// A reusable LU factorization for one sparsity pattern.

@@ -8,7 +8,7 @@ mod linear;
 mod statics;
 
 pub use hht::{Hht, HhtParams, HhtState, IterationMatrix, StepError, StepStats};
-pub use linear::{SparseLu, SparsePattern};
+pub use linear::{ColumnRuns, SparseLu, SparsePattern};
 pub use statics::{StaticsError, solve_statics};
 
 /// Where and how to add the iteration matrix

@@ -80,8 +80,9 @@ fn step_loop_does_not_allocate() {
     }
     let before = sim.hht.stats;
     COUNTING.with(|c| c.set(true));
-    for _ in 0..500 {
-        sim.step(3e-4).unwrap(); // three internal steps each
+    for k in 0..500 {
+        // Three internal steps of 1e-4, or one of 5e-5 now and then (a new matrix).
+        sim.step(if k % 100 == 99 { 5e-5 } else { 3e-4 }).unwrap();
     }
     COUNTING.with(|c| c.set(false));
     let after = sim.hht.stats;
@@ -166,4 +167,26 @@ fn committed_forces_are_those_of_the_committed_state() {
         .fold(0.0_f64, f64::max);
     println!("committed forces vs the committed state: {err:.3e} of {largest:.3e} N");
     assert!(err <= 1e-6 * largest, "{err:e} vs {largest:e}");
+}
+
+/// Communication steps that an importer computes as t_{k+1} − t_k differ in their last bits; the
+/// iteration matrix is kept across them (a refactorization per fmi2DoStep made the FMU three
+/// times slower than the integrator), and refreshed when the step really changes.
+#[test]
+fn step_sizes_differing_by_round_off_keep_the_factorization() {
+    let mut sim = running_simulation(HhtParams::default());
+    sim.step(2e-3).unwrap();
+    let before = sim.hht.stats.factorizations;
+    let mut t = 2e-3_f64;
+    for k in 2..=50 {
+        let next = k as f64 * 2e-3;
+        sim.step(next - t).unwrap();
+        t = next;
+    }
+    assert_eq!(
+        sim.hht.stats.factorizations, before,
+        "refactored on round-off"
+    );
+    sim.step(5e-5).unwrap(); // an internal step of 5e-5 instead of 1e-4: a new matrix
+    assert!(sim.hht.stats.factorizations > before);
 }

@@ -357,7 +357,10 @@ impl Hht {
         let mut last = f64::INFINITY;
         for _ in 0..p.max_iterations {
             self.stats.iterations += 1;
-            let refactor = !self.lu.is_factored() || self.lu_h != h;
+            // Communication steps t_{k+1} − t_k from an importer differ in the last bits; a
+            // matrix for a step size within 1e-6 of this one is as good for modified Newton.
+            let same_h = (self.lu_h - h).abs() <= 1e-6 * h;
+            let refactor = !self.lu.is_factored() || !same_h;
             let tr = &mut self.trial;
             let tangent = if refactor {
                 self.values.fill(0.0);

@@ -316,7 +316,11 @@ impl Dynamics for Model {
         mut tangent: Option<Tangent<'_>>,
     ) {
         inertia.fill(0.0);
-        forces.fill(0.0);
+        // External weight and nodal loads first, the element forces are added to them.
+        let scale = self.load_scale;
+        for ((f, w), l) in forces.iter_mut().zip(&self.weight).zip(&self.nodal_loads) {
+            *f = -scale * (w + l);
+        }
         let s = &self.string;
         for (e, el) in s.elements.iter().enumerate() {
             let (qe, ve, ae) = (s.gather(e, q), s.gather(e, v), s.gather(e, a));
@@ -341,10 +345,6 @@ impl Dynamics for Model {
             }
             s.scatter(e, &fi, inertia);
             s.scatter(e, &fe, forces);
-        }
-        let scale = self.load_scale;
-        for ((f, w), l) in forces.iter_mut().zip(&self.weight).zip(&self.nodal_loads) {
-            *f -= scale * (w + l);
         }
         for &(node, moment) in &self.nodal_moments {
             add_moment(

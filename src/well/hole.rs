@@ -78,6 +78,7 @@ pub struct WallGap {
 
 impl Shape {
     /// The gap for a centre offset `c` in the shape's own axes (major axis first).
+    #[inline]
     pub fn gap(&self, c: [f64; 2], pipe_radius: f64) -> WallGap {
         match *self {
             Shape::Circle { radius } => {
@@ -106,6 +107,7 @@ impl Shape {
     /// ellipse, a second local minimum of the distance on the other side of the major axis when
     /// the pipe reaches that wall too. A pipe nearly as wide as the minor axis, centred near
     /// the major axis, presses on both sides: one contact per section would flip between them.
+    #[inline]
     pub fn gaps(&self, c: [f64; 2], pipe_radius: f64) -> (WallGap, Option<WallGap>) {
         let first = self.gap(c, pipe_radius);
         let Shape::Ellipse { a, b, .. } = *self else {

@@ -39,7 +39,8 @@ pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -
     gradient(&slope, &[u[3], u[4], u[5]], u[6], fr, p)
 }
 
-/// [`strain_energy_gradient`] at a slope whose geometry is already known, with b = r'' and θ'.
+/// [`strain_energy_gradient`] (the density's part of Eq. 12) at a slope whose geometry is
+/// already known, with b = r'' and θ'.
 pub(super) fn gradient(
     s: &Slope,
     b: &[f64; 3],

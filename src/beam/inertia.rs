@@ -113,7 +113,7 @@ fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
         .sum()
 }
 
-/// The rotary inertia force per length at a Gauss point in closed form (see
+/// The rotary inertia force per length at a Gauss point in closed form (Eqs. 9, 11; see
 /// [`Element::add_inertia_force`]), with v = (ṙ', θ̇) and v̇ = (r̈', θ̈).
 pub(super) fn rotary_force(
     s: &Slope,

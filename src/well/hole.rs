@@ -154,8 +154,9 @@ fn norm2(x: f64, y: f64) -> f64 {
     (x * x + y * y).sqrt()
 }
 
-/// The gap to the ellipse wall at its point p, seen from a pipe centred at c: the distance,
-/// the outward normal ∇(x²/a² + y²/b²)/|∇| and the curvature κ = ab/(a²y²/b² + b²x²/a²)^{3/2}.
+/// The gap to the ellipse wall at its point p (DESIGN.md §3.3), seen from a pipe centred at c:
+/// the distance, the outward normal ∇(x²/a² + y²/b²)/|∇| and the curvature
+/// κ = ab/(a²y²/b² + b²x²/a²)^{3/2}.
 fn ellipse_wall_gap(a: f64, b: f64, c: [f64; 2], p: [f64; 2], inside: bool, rp: f64) -> WallGap {
     let d = norm2(p[0] - c[0], p[1] - c[1]) * if inside { 1.0 } else { -1.0 };
     let (gx, gy) = (p[0] / (a * a), p[1] / (b * b));

@@ -70,11 +70,18 @@ fn assert_close(name: &str, exact: &ElementMatrix, fd: &ElementMatrix, rel: f64)
     );
 }
 
+/// The closed-form elastic force alone: `add_forces` at rest.
+fn elastic(el: &Element, q: &ElementVector) -> ElementVector {
+    let (mut fi, mut fe) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    let rest = [0.0; ELEMENT_DOFS];
+    el.add_forces(q, &rest, &rest, &mut fi, &mut fe);
+    fe
+}
+
 #[test]
 fn elastic_force_is_gradient_of_strain_energy() {
     let (el, q, _, _) = setup();
-    let mut f = [0.0; ELEMENT_DOFS];
-    el.add_elastic_force(&q, &mut f);
+    let f = elastic(&el, &q);
     let h = 1e-7;
     let scale = f.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for c in 0..ELEMENT_DOFS {
@@ -96,16 +103,11 @@ fn elastic_stiffness_matches_finite_differences() {
     let mut k = ElementMatrix::zeros();
     let mut f = [0.0; ELEMENT_DOFS];
     el.add_elastic_tangent(&q, 1.0, &mut f, &mut k);
-    let mut f2 = [0.0; ELEMENT_DOFS];
-    el.add_elastic_force(&q, &mut f2);
+    let f2 = elastic(&el, &q);
     for i in 0..ELEMENT_DOFS {
         assert!((f[i] - f2[i]).abs() <= 1e-9 * f2[i].abs().max(1.0));
     }
-    let fd = fd_jacobian(&q, 1e-7, |x| {
-        let mut f = [0.0; ELEMENT_DOFS];
-        el.add_elastic_force(x, &mut f);
-        f
-    });
+    let fd = fd_jacobian(&q, 1e-7, |x| elastic(&el, x));
     assert_close("K", &k, &fd, 1e-6);
     assert!(
         max_abs(&(k - k.transpose())) <= 1e-9 * max_abs(&k),
@@ -119,9 +121,9 @@ fn inertia(
     qd: &ElementVector,
     qdd: &ElementVector,
 ) -> ElementVector {
-    let mut f = [0.0; ELEMENT_DOFS];
-    el.add_inertia_force(q, qd, qdd, &mut f);
-    f
+    let (mut fi, mut fe) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
+    el.add_forces(q, qd, qdd, &mut fi, &mut fe);
+    fi
 }
 
 fn inertia_jacobian(
@@ -180,8 +182,8 @@ fn inertia_force_satisfies_power_balance() {
     );
 }
 
-/// The closed-form residual kernels, apart and fused in one pass, equal the dual-number ones
-/// to round-off (1e-12 of the largest entry).
+/// The closed-form residual kernel (inertia and elastic forces in one pass) equals the
+/// dual-number forces to round-off (1e-12 of the largest entry).
 #[test]
 fn closed_form_forces_equal_the_dual_number_forces() {
     let (el, q, qd, qdd) = setup();
@@ -196,14 +198,8 @@ fn closed_form_forces_equal_the_dual_number_forces() {
             .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
         assert!(err <= 1e-12 * scale, "{name}: {err:e} of {scale:e}");
     };
-    let mut a = [0.0; ELEMENT_DOFS];
-    el.add_elastic_force(&q, &mut a);
-    close("elastic", &a, &elastic);
-    let mut a = [0.0; ELEMENT_DOFS];
-    el.add_inertia_force(&q, &qd, &qdd, &mut a);
-    close("inertia", &a, &inertia);
     let (mut fi, mut fe) = ([0.0; ELEMENT_DOFS], [0.0; ELEMENT_DOFS]);
     el.add_forces(&q, &qd, &qdd, &mut fi, &mut fe);
-    close("fused inertia", &fi, &inertia);
-    close("fused elastic", &fe, &elastic);
+    close("inertia", &fi, &inertia);
+    close("elastic", &fe, &elastic);
 }

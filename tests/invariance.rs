@@ -14,8 +14,10 @@ fn elastic(model: &Model, q: &[f64]) -> (f64, Vec<f64>) {
     let mut f = vec![0.0; q.len()];
     let mut energy = 0.0;
     for (e, el) in s.elements.iter().enumerate() {
-        let mut fe = [0.0; 14];
-        energy += el.add_elastic_force(&s.gather(e, q), &mut fe);
+        let (qe, rest) = (s.gather(e, q), [0.0; 14]);
+        let (mut fi, mut fe) = ([0.0; 14], [0.0; 14]);
+        el.add_forces(&qe, &rest, &rest, &mut fi, &mut fe);
+        energy += el.strain_energy(&qe);
         s.scatter(e, &fe, &mut f);
     }
     (energy, f)

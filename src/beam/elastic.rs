@@ -31,23 +31,17 @@ pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionPr
     S::cst(0.5) * (S::cst(p.ea) * eps * eps + S::cst(p.ej) * kappa2 + S::cst(p.gj) * twist * twist)
 }
 
-/// The density of [`strain_energy_density`] and its gradient in u = (r', r'', θ'), in closed form:
-/// ∂ε/∂r' = r'/|r'|; κ² = (A B − D²)/A³ with A = r'·r', B = r''·r'', D = r'·r''; κ_t = θ' + c q + w/n
-/// with c = z/(n ρ²), q = x y_s − y x_s, w = r'·Ω.
-pub fn strain_energy_gradient(u: &[f64; 7], fr: &GaussFrame, p: &SectionProps) -> (f64, [f64; 7]) {
-    let slope = Slope::new([u[0], u[1], u[2]], fr);
-    gradient(&slope, &[u[3], u[4], u[5]], u[6], fr, p)
-}
-
-/// [`strain_energy_gradient`] (the density's part of Eq. 12) at a slope whose geometry is
-/// already known, with b = r'' and θ'.
+/// The gradient of [`strain_energy_density`] in u = (r', r'', θ') (the density's part of Eq. 12)
+/// in closed form, at a slope whose geometry is known, with b = r'' and θ': ∂ε/∂r' = r'/|r'|;
+/// κ² = (A B − D²)/A³ with A = r'·r', B = r''·r'', D = r'·r''; κ_t = θ' + c q + w/n with
+/// c = z/(n ρ²), q = x y_s − y x_s, w = r'·Ω. The dual-number gradient is the reference.
 pub(super) fn gradient(
     s: &Slope,
     b: &[f64; 3],
     twist_rate: f64,
     fr: &GaussFrame,
     p: &SectionProps,
-) -> (f64, [f64; 7]) {
+) -> [f64; 7] {
     let (a, aa, inv_aa, inv_n) = (&s.a, s.aa, s.inv_aa, s.inv_n);
     let (x, y, c) = (s.x, s.y, s.c);
     let eps = s.n - 1.0;
@@ -55,13 +49,11 @@ pub(super) fn gradient(
     let ab = dot(a, b);
     let k = aa * bb - ab * ab;
     let inv_a3 = inv_aa * inv_aa * inv_aa;
-    let kappa2 = k * inv_a3;
     let xs = dot(b, &fr.t) + dot(a, &fr.dt);
     let ys = dot(b, &fr.n1) + dot(a, &fr.dn1);
     let w = dot(a, &fr.omega);
     let qv = x * ys - y * xs;
     let twist = twist_rate + c * qv + w * inv_n;
-    let energy = 0.5 * (p.ea * eps * eps + p.ej * kappa2 + p.gj * twist * twist);
     let mut g = [0.0; 7];
     for i in 0..3 {
         let d_eps = a[i] * inv_n;
@@ -75,7 +67,7 @@ pub(super) fn gradient(
         g[3 + i] = 0.5 * p.ej * d_k2_b + p.gj * twist * dt_b;
     }
     g[6] = p.gj * twist;
-    (energy, g)
+    g
 }
 
 impl GaussPoint {
@@ -126,19 +118,6 @@ impl Element {
                 g.w * strain_energy_density(&g.strain_state(q, self.le), &g.frame, &self.props)
             })
             .sum()
-    }
-
-    /// Adds the elastic force Q_e = ∂U_e/∂q (Eq. 12) to `f`; returns U_e. The gradient of the
-    /// density is in closed form (the tangent routine's dual-number gradient is the reference).
-    pub fn add_elastic_force(&self, q: &ElementVector, f: &mut ElementVector) -> f64 {
-        let mut energy = 0.0;
-        for g in &self.gauss {
-            let u = g.strain_state(q, self.le);
-            let (w, grad) = strain_energy_gradient(&u, &g.frame, &self.props);
-            energy += g.w * w;
-            g.scatter_strain(&grad, g.w, self.le, f);
-        }
-        energy
     }
 
     /// The elastic force by first-order dual numbers: the reference the closed form is checked

@@ -113,8 +113,11 @@ fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
         .sum()
 }
 
-/// The rotary inertia force per length at a Gauss point in closed form (Eqs. 9, 11; see
-/// [`Element::add_inertia_force`]), with v = (ṙ', θ̇) and v̇ = (r̈', θ̈).
+/// The rotary inertia force per length at a Gauss point in closed form (Eqs. 9, 11), with
+/// v = (ṙ', θ̇) and v̇ = (r̈', θ̈): for the diametral part f = ρJ [P r̈'/A − 2D P ṙ'/A²]
+/// (A = |r'|², D = r'·ṙ', P = I − r'r'ᵀ/A); for the spin part f_θ = ρJ_p ω̇ and
+/// f = ρJ_p [ω̇ g + ω (G − Gᵀ) ṙ'] with ω = θ̇ + g·ṙ', G = ∂g/∂r'. The dual-number force of
+/// [`Element::add_inertia_force_dual`] is the reference.
 pub(super) fn rotary_force(
     s: &Slope,
     v: &[f64; 4],
@@ -147,29 +150,6 @@ pub(super) fn rotary_force(
 }
 
 impl Element {
-    /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) to `f` (Eqs. 9, 11), in closed
-    /// form: for the diametral part f = ρJ [P r̈'/A − 2D P ṙ'/A²] (A = |r'|², D = r'·ṙ',
-    /// P = I − r'r'ᵀ/A); for the spin part f_θ = ρJ_p ω̇ and f = ρJ_p [ω̇ g + ω (G − Gᵀ) ṙ'] with
-    /// ω = θ̇ + g·ṙ', G = ∂g/∂r'. The tangent routine's dual-number force is the reference.
-    pub fn add_inertia_force(
-        &self,
-        q: &ElementVector,
-        qd: &ElementVector,
-        qdd: &ElementVector,
-        f: &mut ElementVector,
-    ) {
-        self.add_translational_inertia(qdd, f);
-        for g in &self.gauss {
-            let slope = Slope::new(interpolate(&g.ds, q), &g.frame);
-            let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
-            g.scatter_rotary(
-                &rotary_force(&slope, &v, &vd, &g.frame, &self.props),
-                g.w,
-                f,
-            );
-        }
-    }
-
     /// The inertia force with the metric's derivatives by first-order dual numbers: the
     /// reference the closed form is checked and benchmarked against.
     pub fn add_inertia_force_dual(

@@ -213,9 +213,10 @@ impl Slope {
 }
 
 impl Element {
-    /// Adds the inertia force (Eqs. 9, 11) to `fi` and the elastic force (Eq. 12) to `fe`, in
-    /// one pass over the Gauss points: the closed forms of [`Element::add_inertia_force`] and
-    /// [`Element::add_elastic_force`] sharing the slope's geometry.
+    /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) (Eqs. 9, 11) to `fi` and the
+    /// elastic force Q_e = ∂U_e/∂q (Eq. 12) to `fe`, in closed form and one pass over the Gauss
+    /// points sharing the slope's geometry. With q̇ = q̈ = 0, `fe` alone is the elastic force; with
+    /// any rates `fi` alone is the inertia force. The dual-number forces are the reference.
     pub fn add_forces(
         &self,
         q: &ElementVector,
@@ -225,11 +226,11 @@ impl Element {
         fe: &mut ElementVector,
     ) {
         self.add_translational_inertia(qdd, fi);
+        let twist_rate = (q[THETA[1]] - q[THETA[0]]) / self.le;
         for g in &self.gauss {
             let slope = Slope::new(interpolate(&g.ds, q), &g.frame);
             let b = interpolate(&g.dds, q);
-            let twist_rate = (q[THETA[1]] - q[THETA[0]]) / self.le;
-            let (_, grad) = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
+            let grad = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
             g.scatter_strain(&grad, g.w, self.le, fe);
             let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
             let f = inertia::rotary_force(&slope, &v, &vd, &g.frame, &self.props);

@@ -48,12 +48,8 @@ impl ColumnRuns {
             let first = runs.len();
             for k in p.col_ptr[c]..p.col_ptr[c + 1] {
                 let row = p.row_idx[k];
-                let extends = runs.len() > first && {
-                    let (r0, _, len) = runs[runs.len() - 1];
-                    r0 + len == row
-                };
-                match runs.last_mut() {
-                    Some((_, _, len)) if extends => *len += 1,
+                match runs[first..].last_mut() {
+                    Some((r0, _, len)) if *r0 + *len == row => *len += 1,
                     _ => runs.push((row, k, 1)),
                 }
             }
@@ -150,10 +146,6 @@ impl SparseLu {
             })?;
         self.factored = true;
         Ok(())
-    }
-
-    pub fn pattern(&self) -> &SparsePattern {
-        &self.pattern
     }
 
     pub fn is_factored(&self) -> bool {

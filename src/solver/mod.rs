@@ -8,7 +8,8 @@ mod linear;
 mod statics;
 
 pub use hht::{Hht, HhtParams, HhtState, IterationMatrix, StepError, StepStats};
-pub use linear::{ColumnRuns, SparseLu, SparsePattern};
+use linear::ColumnRuns;
+pub use linear::{SparseLu, SparsePattern};
 pub use statics::{StaticsError, solve_statics};
 
 /// Where and how to add the iteration matrix

@@ -4,7 +4,7 @@
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
 use crate::bit::{BitLaw, BitLoad, BitState, DetournayBit, FormationBit, PaperBit};
-use crate::config::{BitLawKind, Scenario};
+use crate::config::{BitLawKind, Scenario, StringEntry};
 use crate::contact::{ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
 use crate::feed::Autodriller;
@@ -300,6 +300,21 @@ impl Model {
     }
 }
 
+/// The hole below the scenario's deepest section is the one the bit cuts (docs/drilling.md, "The
+/// hole the bit cuts"): circular at the bit's diameter, down to wherever the bit drills.
+fn cut_hole(sections: &[HoleSection], string: &[StringEntry]) -> HoleSection {
+    let top = sections
+        .iter()
+        .map(|s| s.bottom)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let bit = string.last().map_or(0.0, |s| s.od);
+    HoleSection {
+        top,
+        bottom: f64::INFINITY,
+        shape: Shape::Circle { radius: bit / 2.0 },
+    }
+}
+
 /// Buoyed weight per length of element e, a pipe filled with and immersed in mud (docs/physics.md,
 /// "Energies, mass and forces").
 fn buoyed_weight(string: &DrillString, e: usize, params: &StringParams) -> f64 {
@@ -556,24 +571,25 @@ impl Model {
             sc.mesh.max_element_length,
         )?;
         let q = string.reference_coordinates(&path);
-        let hole = Hole::new(
-            sc.hole
-                .iter()
-                .map(|h| HoleSection {
-                    top: h.top,
-                    bottom: h.bottom,
-                    shape: match (h.diameter, h.major, h.minor) {
-                        (Some(d), _, _) => Shape::Circle { radius: d / 2.0 },
-                        (_, Some(a), Some(b)) => Shape::Ellipse {
-                            a: a / 2.0,
-                            b: b / 2.0,
-                            orientation: h.orientation_deg.unwrap_or(0.0).to_radians(),
-                        },
-                        _ => unreachable!("validated: a hole section is a circle or an ellipse"),
+        let mut sections: Vec<HoleSection> = sc
+            .hole
+            .iter()
+            .map(|h| HoleSection {
+                top: h.top,
+                bottom: h.bottom,
+                shape: match (h.diameter, h.major, h.minor) {
+                    (Some(d), _, _) => Shape::Circle { radius: d / 2.0 },
+                    (_, Some(a), Some(b)) => Shape::Ellipse {
+                        a: a / 2.0,
+                        b: b / 2.0,
+                        orientation: h.orientation_deg.unwrap_or(0.0).to_radians(),
                     },
-                })
-                .collect(),
-        )?;
+                    _ => unreachable!("validated: a hole section is a circle or an ellipse"),
+                },
+            })
+            .collect();
+        sections.push(cut_hole(&sections, &sc.string));
+        let hole = Hole::new(sections)?;
         let params = StringParams {
             gravity: GRAVITY,
             mud_density: sc.mud.density,

@@ -131,6 +131,16 @@ fn ellipse_sections_and_csv_survey() {
         hole.section_at(6200.0).unwrap().shape,
         drillstring::well::Shape::Ellipse { orientation, .. } if (orientation - std::f64::consts::FRAC_PI_2).abs() < 1e-12
     ));
+    // Below the deepest section the hole is the one the bit cuts: its own diameter, as deep as
+    // it drills (without it the BHA loses its wall once it has drilled past 6270 m).
+    let bit_radius = sc.string.last().unwrap().od / 2.0;
+    for md in [6270.5, 6400.0, 9000.0] {
+        let cut = hole.section_at(md).unwrap();
+        assert_eq!(cut.top, 6270.0);
+        assert!(
+            matches!(cut.shape, drillstring::well::Shape::Circle { radius } if radius == bit_radius)
+        );
+    }
     std::fs::write(dir.join("bad.csv"), "md,inc,azi\n0,0,0\n3000,x,35\n").unwrap();
     let bad = text.replace("well.csv", "bad.csv");
     std::fs::write(dir.join("bad.json"), bad).unwrap();

@@ -5,17 +5,19 @@
 //!
 //! cargo run --release --example state_bench [repetitions, default 50]
 
-use drillstring::fmi2::{Instance, Status, vr};
+use drillstring::adapter::{Drillstring, GUID, vr};
+use fmi2::Status;
 use std::time::Instant;
+
+type Instance = fmi2::Instance<Drillstring>;
 
 fn instance(config: Option<&str>) -> Instance {
     let log = Box::new(|_: Status, _: &str, msg: &str| eprintln!("{msg}"));
-    let mut inst =
-        Instance::new("bench", drillstring::fmi2::GUID, None, false, log).expect("instantiate");
+    let mut inst = Instance::new("bench", GUID, None, false, log).expect("instantiate");
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     if let Some(file) = config {
         assert_eq!(
-            inst.set_string(&[vr::CONFIG_FILE], &[Some(file.to_string())]),
+            inst.set_strings(&[vr::CONFIG_FILE], &[Some(file.to_string())]),
             Status::Ok
         );
     }

@@ -6,6 +6,7 @@
 //! Data flows one way: scenario → well path and hole → string mesh → model state → integrator
 //! step → outputs.
 
+pub mod adapter;
 pub mod autodiff;
 pub mod beam;
 pub mod bit;
@@ -15,8 +16,6 @@ pub mod constants;
 pub mod contact;
 pub mod drilling;
 pub mod feed;
-#[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
-pub mod fmi2;
 pub mod indicators;
 pub mod packed_floats;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)

@@ -3,8 +3,8 @@
 //! and docs/ points at a file and heading that exist (docs/architecture.md, "Where the tests
 //! live").
 
+use drillstring::adapter::VARIABLES;
 use drillstring::config::Scenario;
-use drillstring::fmi2::VARIABLES;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {

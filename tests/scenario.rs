@@ -1,10 +1,11 @@
 //! The scenario file: the embedded default, unknown keys and out-of-range values named in the
 //! error, the survey from CSV, and the model built from it (docs/scenario.md).
 
+use drillstring::adapter::VARIABLES;
 use drillstring::config::{BitLawKind, DEFAULT_SCENARIO, PARAMETER_KEYS, Scenario};
 use drillstring::constants;
-use drillstring::fmi2::{Causality, VARIABLES};
 use drillstring::simulation::Model;
+use fmi2::Causality;
 
 fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
     let mut v: serde_json::Value = serde_json::from_str(DEFAULT_SCENARIO).unwrap();

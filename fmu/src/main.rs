@@ -1,11 +1,44 @@
-//! Builds the release library and writes Drillstring.fmu: modelDescription.xml,
-//! binaries/linux64/Drillstring.so, resources/ (the scenarios) and documentation/index.html.
+//! Builds the release libraries and writes both FMUs of the workspace:
 //!
-//! cargo run --release -p fmu [output path, default Drillstring.fmu]
+//! - Drillstring.fmu: modelDescription/modelDescription.xml, binaries/linux64/Drillstring.so,
+//!   resources/ (the scenarios) and documentation/index.html;
+//! - TopDrive.fmu: topdrive/modelDescription.xml, binaries/linux64/TopDrive.so and
+//!   documentation/index.html.
+//!
+//! Each documentation page is the FMU's prose (documentation.html next to its
+//! modelDescription.xml) and its variable table, generated from the XML. Then rig/rig.ssp:
+//! rig/SystemStructure.ssd with both FMUs in its resources/.
+//!
+//! cargo run --release -p fmu [output directory, default the workspace root]
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// One FMU of the workspace: its crate, its model description and prose, its resources.
+struct Fmu {
+    package: &'static str,
+    identifier: &'static str,
+    /// The folder of modelDescription.xml and documentation.html, from the workspace root.
+    description_dir: &'static str,
+    /// The folder whose .json and .csv files go into resources/, if any.
+    resources: Option<&'static str>,
+}
+
+const FMUS: [Fmu; 2] = [
+    Fmu {
+        package: "drillstring",
+        identifier: "Drillstring",
+        description_dir: "modelDescription",
+        resources: Some("resources"),
+    },
+    Fmu {
+        package: "topdrive",
+        identifier: "TopDrive",
+        description_dir: "topdrive",
+        resources: None,
+    },
+];
 
 fn main() {
     if let Err(e) = run() {
@@ -20,53 +53,78 @@ fn run() -> Result<(), String> {
         .parent()
         .ok_or("the packager lives in the workspace")?
         .to_path_buf();
-    let out = std::env::args()
+    let out_dir = std::env::args()
         .nth(1)
-        .map_or_else(|| root.join("Drillstring.fmu"), PathBuf::from);
+        .map_or_else(|| root.clone(), PathBuf::from);
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "drillstring"])
+    let mut build = Command::new(cargo);
+    build.args(["build", "--release", "--lib"]);
+    for f in &FMUS {
+        build.args(["-p", f.package]);
+    }
+    let status = build
         .current_dir(&root)
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err("building the library failed".into());
+        return Err("building the libraries failed".into());
     }
     let target =
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
-    let library = target.join("release/libdrillstring.so");
-    let xml_path = root.join("modelDescription/modelDescription.xml");
-    let xml = read(&xml_path)?;
+    let mut rig = vec![(
+        "SystemStructure.ssd".to_string(),
+        std::fs::read(root.join("rig/SystemStructure.ssd"))
+            .map_err(|e| format!("rig/SystemStructure.ssd: {e}"))?,
+    )];
+    for f in &FMUS {
+        let out = out_dir.join(format!("{}.fmu", f.identifier));
+        let files = contents(f, &root, &target)?;
+        write_zip(&out, &files)?;
+        println!("wrote {} ({} files)", out.display(), files.len());
+        let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        rig.push((format!("resources/{}.fmu", f.identifier), fmu));
+    }
+    let out = out_dir.join("rig/rig.ssp");
+    std::fs::create_dir_all(out_dir.join("rig")).map_err(|e| format!("rig/: {e}"))?;
+    write_zip(&out, &rig)?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
+/// The files of one FMU: (path in the archive, bytes).
+fn contents(f: &Fmu, root: &Path, target: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let library = target.join(format!("release/lib{}.so", f.package));
+    let dir = root.join(f.description_dir);
+    let xml = read(&dir.join("modelDescription.xml"))?;
+    let prose = read(&dir.join("documentation.html"))?;
+    let page = documentation(&xml, &prose)?;
     let mut files: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), xml.clone().into_bytes()),
+        ("modelDescription.xml".into(), xml.into_bytes()),
         (
-            "binaries/linux64/Drillstring.so".into(),
+            format!("binaries/linux64/{}.so", f.identifier),
             std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?,
         ),
-        (
-            "documentation/index.html".into(),
-            documentation(&xml)?.into_bytes(),
-        ),
+        ("documentation/index.html".into(), page.into_bytes()),
     ];
-    let mut scenarios: Vec<PathBuf> = std::fs::read_dir(root.join("resources"))
-        .map_err(|e| format!("resources/: {e}"))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json" || x == "csv"))
-        .collect();
-    scenarios.sort();
-    for p in scenarios {
-        let name = p
-            .file_name()
-            .and_then(|n| n.to_str())
-            .ok_or("bad resource file name")?;
-        files.push((
-            format!("resources/{name}"),
-            std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?,
-        ));
+    if let Some(res) = f.resources {
+        let mut scenarios: Vec<PathBuf> = std::fs::read_dir(root.join(res))
+            .map_err(|e| format!("{res}/: {e}"))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "json" || x == "csv"))
+            .collect();
+        scenarios.sort();
+        for p in scenarios {
+            let name = p
+                .file_name()
+                .and_then(|n| n.to_str())
+                .ok_or("bad resource file name")?;
+            files.push((
+                format!("resources/{name}"),
+                std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?,
+            ));
+        }
     }
-    write_zip(&out, &files)?;
-    println!("wrote {} ({} files)", out.display(), files.len());
-    Ok(())
+    Ok(files)
 }
 
 fn read(p: &Path) -> Result<String, String> {
@@ -94,8 +152,9 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// documentation/index.html: the model, every variable from modelDescription.xml, the scenario file.
-fn documentation(xml: &str) -> Result<String, String> {
+/// documentation/index.html: the title and description, the FMU's prose, and every variable
+/// of its modelDescription.xml.
+fn documentation(xml: &str, prose: &str) -> Result<String, String> {
     let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
     let root = doc.root_element();
     let mut rows = String::new();
@@ -114,73 +173,30 @@ fn documentation(xml: &str) -> Result<String, String> {
             _ => String::new(),
         };
         rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             attr(v, "name"),
             attr(v, "valueReference"),
             attr(v, "causality"),
             ty.tag_name().name(),
             escape(&unit),
             escape(&attr(ty, "start")),
+            escape(&attr(ty, "min")),
+            escape(&attr(ty, "max")),
             escape(&attr(v, "description")),
         ));
     }
+    let name = escape(root.attribute("modelName").unwrap_or(""));
     Ok(format!(
         r#"<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>Drillstring FMU</title>
+<html><head><meta charset="utf-8"><title>{name} FMU</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}td,th{{border:1px solid #ccc;padding:.2em .5em}}table{{border-collapse:collapse}}</style>
 </head><body>
-<h1>Drillstring — rotary drillstring–wellbore contact dynamics (FMI 2.0 Co-Simulation)</h1>
+<h1>{name} (FMI 2.0 Co-Simulation)</h1>
 <p>{description}</p>
-<h2>Model</h2>
-<ul>
-<li>The string (top drive to bit) is a chain of ANCF Euler–Bernoulli beam elements with an axial rotation
-coordinate per node: axial, bending, torsional and whirl motion, large rotations, gyroscopic terms.</li>
-<li>The well path follows the survey by the minimum-curvature method; hole sections (casing, open hole) are
-circles or ellipses; contact with the wall is Hertzian with damping, friction is tanh-smoothed Coulomb
-friction on the slip of the contact point (rotation and axial motion), with its torque about the pipe.</li>
-<li>The bit cuts its own hole (<code>bit_law</code>): <code>formation</code> (default) is Khulief's reading of the
-paper's law, the formation a spring k<sub>f</sub> on the bit's penetration below a bottom undulating by x0 sin θ,
-F<sub>WOB</sub> = k<sub>f</sub> max(0, z − B − x0 sin θ), T<sub>TOB</sub> = μ<sub>k</sub> (tanh ω + α1 ω/(1 + α2 ω²)) F<sub>WOB</sub>,
-with the bottom B advancing at ROP = c<sub>d</sub> F<sub>WOB</sub> ω/2π (Bingham's drillability law, <code>formation_drillability</code>);
-<code>detournay</code> is the depth-of-cut law (W = a ζ ε d + W<sub>f</sub>, T = ½ a² ε d + ½ μ γ a W<sub>f</sub>, d from the bottom
-one blade pass back); <code>prescribed</code> is the paper's formula F<sub>WOB</sub> = W0 + k<sub>f</sub> x0 (1 − sin θ) as a force,
-for comparison only. A bit off bottom carries nothing and cuts nothing.</li>
-<li>The top node turns at <code>top_drive_speed</code>. With <code>autodriller</code> true (default) it is fed by an
-autodriller that holds <code>wob_setpoint</code> from the surface WOB (off-bottom hook load less the hook load),
-limited to <code>max_block_velocity</code>; <code>block_velocity</code> is then ignored. With <code>autodriller</code> false
-<code>block_velocity</code> is the feed and <code>wob_setpoint</code> acts only on the prescribed law.
-<code>surface_torque</code> and <code>hook_load</code> are the top node's reactions; <code>rop</code>, <code>hole_depth</code>,
-<code>depth_of_cut</code>, <code>mse</code>, <code>stick_slip_index</code> and <code>bit_on_bottom</code> describe the drilling.</li>
-<li>Time integration is HHT-α (internal step <code>internal_step</code>, sub-stepped inside each
-communication step and halved on Newton failure, then <code>fmi2Discard</code> with the last good state kept).</li>
-<li>A run starts in the equilibrium of steady drilling at the inputs set before
-<code>fmi2ExitInitializationMode</code>: the bit law's steady state at the WOB setpoint (or at the block velocity
-without the autodriller), gravity, wall contact with friction, the cut history of steady drilling; the bit on bottom
-at the scenario's bit depth.</li>
-</ul>
+{prose}
 <h2>Variables</h2>
-<table><tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>unit (display)</th><th>start</th><th>description</th></tr>
+<table><tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>unit (display)</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>
 {rows}</table>
-<p>Inputs must be finite and non-negative. Every value outside a variable's [min, max] is refused with
-<code>fmi2Error</code> and a message naming the variable.</p>
-<h2>Parameters and the scenario file: one home per value</h2>
-<p>The scenario file describes the well, the string and the mesh. The model constants (contact, friction, damping,
-the bit law and its constants, the autodriller, the stick-slip window, the integrator, the mud density) are the
-fixed parameters in the table above and nothing else: their start values are the defaults, their min and max the
-valid range, and a scenario file that sets one of them (for example <code>friction.coefficient</code>) is refused
-with an error naming the key and its parameter (<code>friction_coefficient</code>). So an importer that writes every
-parameter's start value, as SSP tools and OMSimulator do, gets the same run as one that writes none.</p>
-<h2>Scenario file</h2>
-<p>JSON, SI units, angles in degrees where the key ends in <code>_deg</code>; unknown keys are errors naming the key,
-every value is range-checked. Keys: <code>string</code> (top to bit: <code>name, od, id, length, mass_per_length,
-inertia_per_length</code>), <code>survey</code> (<code>md, inc_deg, azi_deg</code>, first station at md 0) or
-<code>survey_csv</code> (md,inc,azi columns), <code>hole</code> (<code>top, bottom</code> and <code>diameter</code>, or
-<code>major, minor, orientation_deg</code> of the major axis from the path frame's first normal, north in a vertical hole),
-<code>bit_depth</code>, and optionally <code>material</code> (<code>youngs_modulus, poisson_ratio, density</code>),
-<code>contact.points_per_element</code>, <code>friction.slip_velocity</code>, <code>solver.tolerance</code> and
-<code>mesh.max_element_length</code>.
-The default scenario is <code>resources/default_scenario.json</code>; set <code>config_file</code> to use another
-(relative paths: the working directory, then this FMU's resources).</p>
 </body></html>
 "#,
         description = escape(root.attribute("description").unwrap_or("")),

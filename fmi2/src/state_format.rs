@@ -20,6 +20,8 @@
 
 use std::fmt;
 
+/// The first bytes of every serialized state of this workspace's FMUs (the GUID tells them
+/// apart).
 pub const MAGIC: &[u8; 8] = b"DSFMUST\0";
 /// The format version written and the only one read.
 pub const VERSION: u32 = 3;
@@ -27,27 +29,42 @@ pub const VERSION: u32 = 3;
 /// What did not match when reading a serialized state.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FormatError {
-    /// Shorter than the magic, or another magic: not a state of this FMU at all.
-    NotAState,
+    /// Shorter than the magic, or another magic: not a state of this FMU (`model`) at all.
+    NotAState {
+        /// The model's name.
+        model: &'static str,
+    },
+    /// Another format version.
     Version {
+        /// The version in the stream.
         found: u32,
     },
+    /// Another FMU's GUID.
     Guid {
+        /// What the stream holds.
         found: String,
+        /// This FMU's GUID.
         expected: String,
     },
     /// The stream ends inside the header.
     TruncatedHeader {
+        /// The stream's length.
         len: usize,
+        /// The length the header needs.
         needed: usize,
     },
     /// The payload length in the header against the bytes that follow the header.
     Size {
+        /// The header's payload length.
         declared: u64,
+        /// The bytes after the header.
         present: usize,
     },
+    /// The payload's CRC-32 is not the header's.
     Checksum {
+        /// The header's CRC.
         stored: u32,
+        /// The payload's CRC.
         computed: u32,
     },
 }
@@ -55,7 +72,7 @@ pub enum FormatError {
 impl fmt::Display for FormatError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            FormatError::NotAState => write!(f, "not a serialized Drillstring state"),
+            FormatError::NotAState { model } => write!(f, "not a serialized {model} state"),
             FormatError::Version { found } => write!(
                 f,
                 "format version mismatch: the state is version {found}, this FMU reads version \
@@ -107,11 +124,15 @@ pub fn encode(guid: &str, payload: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
     out
 }
 
-/// The payload of a serialized state written by this FMU (same version and `guid`), checked
-/// against its length and checksum.
-pub fn decode<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], FormatError> {
+/// The payload of a serialized state written by this FMU (`model`, same version and `guid`),
+/// checked against its length and checksum.
+pub fn decode<'a>(
+    model: &'static str,
+    guid: &str,
+    bytes: &'a [u8],
+) -> Result<&'a [u8], FormatError> {
     if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-        return Err(FormatError::NotAState);
+        return Err(FormatError::NotAState { model });
     }
     // The header's field of n bytes at offset `at`.
     let field = |at: usize, n: usize| {
@@ -262,7 +283,7 @@ mod tests {
     fn round_trip_and_layout() {
         let bytes = sample();
         let payload = br#"{"time":0.125,"q":[1.5,-2.25,3e-7]}"#;
-        assert_eq!(decode(GUID, &bytes).unwrap(), payload);
+        assert_eq!(decode("Drillstring", GUID, &bytes).unwrap(), payload);
         assert_eq!(bytes.len(), header_len(GUID.len()) + payload.len());
         assert_eq!(&bytes[..8], MAGIC);
         assert_eq!(bytes[8..12], 3u32.to_le_bytes());
@@ -272,7 +293,7 @@ mod tests {
         assert_eq!(bytes[62..66], crc32(payload).to_le_bytes());
         // An empty payload is a valid stream too.
         let empty = encode(GUID, |_| {});
-        assert_eq!(decode(GUID, &empty).unwrap(), b"");
+        assert_eq!(decode("Drillstring", GUID, &empty).unwrap(), b"");
     }
 
     #[test]
@@ -283,7 +304,7 @@ mod tests {
                 let mut bad = bytes.clone();
                 bad[i] ^= flip;
                 assert!(
-                    decode(GUID, &bad).is_err(),
+                    decode("Drillstring", GUID, &bad).is_err(),
                     "byte {i} xor {flip:#x} accepted"
                 );
             }
@@ -293,7 +314,7 @@ mod tests {
         let mut bad = bytes.clone();
         bad[at] = b'7';
         assert!(matches!(
-            decode(GUID, &bad),
+            decode("Drillstring", GUID, &bad),
             Err(FormatError::Checksum { .. })
         ));
     }
@@ -301,7 +322,7 @@ mod tests {
     #[test]
     fn each_mismatch_says_what() {
         let bytes = sample();
-        let msg = |b: &[u8]| decode(GUID, b).unwrap_err().to_string();
+        let msg = |b: &[u8]| decode("Drillstring", GUID, b).unwrap_err().to_string();
         // Every truncation.
         for n in 0..bytes.len() {
             let m = msg(&bytes[..n]);

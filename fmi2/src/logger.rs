@@ -1,7 +1,7 @@
 //! The importer's logger callback, called with a message whose `%` are escaped (the callback
 //! treats the message as a printf format).
 
-use super::Status;
+use crate::{LogSink, Status};
 use fmi_sys::fmi2 as c;
 use std::ffi::CString;
 
@@ -10,7 +10,7 @@ pub fn sink(
     logger: c::fmi2CallbackLogger,
     env: c::fmi2ComponentEnvironment,
     name: &str,
-) -> super::instance::LogSink {
+) -> LogSink {
     let name = CString::new(name.replace('\0', " ")).unwrap_or_default();
     Box::new(move |status: Status, category: &str, message: &str| {
         let Some(log) = logger else { return };
@@ -32,6 +32,7 @@ pub fn sink(
     })
 }
 
+/// The C status of a [`Status`].
 pub fn status_code(s: Status) -> c::fmi2Status {
     match s {
         Status::Ok => c::fmi2Status_fmi2OK,

@@ -1,0 +1,328 @@
+//! The drillstring behind the FMI layer: the [`fmi2::Model`] that turns values by value
+//! reference into a scenario and inputs, runs one [`Simulation`], and reads its outputs and
+//! sensors. The layer (the `fmi2` crate) owns the state machine, the checks, logging and the
+//! serialized state; this room knows the drillstring and no C.
+//!
+//! - [`parameters`]: the value-reference → scenario map of the model constants;
+//! - [`outputs`]: the output table, the sensors and the contact profile file.
+
+mod outputs;
+mod parameters;
+
+use crate::config::{BitLawKind, Scenario};
+use crate::simulation::{Inputs, Outputs, SavedState, Simulation};
+use fmi2::{Causality, Error, Phase, Variable};
+use std::path::{Path, PathBuf};
+
+// Generated from modelDescription.xml: start values are the XML's literals (one is 2π).
+#[allow(clippy::approx_constant)]
+mod generated {
+    include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+}
+pub use generated::{GUID, MODEL_IDENTIFIER, VARIABLES, vr};
+
+fmi2::export_fmi2!(Drillstring);
+
+/// The variable with value reference `vr`.
+pub fn variable(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.vr == vr)
+}
+
+/// Index of a known value reference in [`VARIABLES`].
+fn index(r: u32) -> usize {
+    VARIABLES
+        .iter()
+        .position(|v| v.vr == r)
+        .expect("a known value reference")
+}
+
+/// A variable's start value.
+fn start(r: u32) -> f64 {
+    variable(r).map_or(f64::NAN, |v| v.start)
+}
+
+/// The drillstring model of one FMU instance.
+pub struct Drillstring {
+    resources: Option<PathBuf>,
+    /// The scenario from the resources (or the embedded default).
+    base: Scenario,
+    /// The scenario read from `config_file`, if one is set.
+    file: Option<Scenario>,
+    config_file: String,
+    /// Parameter values set by the importer, by index in [`VARIABLES`] (integers and booleans
+    /// as f64).
+    overrides: Vec<Option<f64>>,
+    /// The bit law set by the importer.
+    bit_law: Option<BitLawKind>,
+    inputs: Inputs,
+    sim: Option<Simulation>,
+    outputs: Outputs,
+    sensors: outputs::Sensors,
+    profile_file: String,
+}
+
+/// The drillstring's part of an FMU state (the layer adds phase and times).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DrillstringState {
+    inputs: Inputs,
+    config_file: String,
+    overrides: Vec<Option<f64>>,
+    bit_law: Option<BitLawKind>,
+    run: Option<SavedState>,
+}
+
+impl Drillstring {
+    fn start_inputs() -> Inputs {
+        Inputs {
+            top_drive_speed: start(vr::TOP_DRIVE_SPEED),
+            wob_setpoint: start(vr::WOB_SETPOINT),
+            block_velocity: start(vr::BLOCK_VELOCITY),
+        }
+    }
+
+    /// Reads the scenario named by `config_file` (relative paths: the working directory, then
+    /// the resources); an empty name is the resources' default.
+    fn load_config(&mut self, name: &str) -> Result<(), String> {
+        if name.is_empty() {
+            self.file = None;
+        } else {
+            let given = Path::new(name);
+            let path = if given.is_absolute() || given.exists() {
+                given.to_path_buf()
+            } else if let Some(r) = self.resources.as_ref().filter(|r| r.join(given).exists()) {
+                r.join(given)
+            } else {
+                return Err(format!("config_file {name}: no such file"));
+            };
+            let sc = Scenario::from_file(&path).map_err(|e| format!("config_file: {e}"))?;
+            self.file = Some(sc);
+        }
+        self.config_file = name.to_string();
+        Ok(())
+    }
+
+    /// The scenario in effect: config_file's (or the resources' default) with the parameters set.
+    fn scenario(&self) -> Result<Scenario, String> {
+        let mut sc = self.file.as_ref().unwrap_or(&self.base).clone();
+        for (v, value) in VARIABLES.iter().zip(&self.overrides) {
+            if let Some(x) = *value {
+                parameters::set(&mut sc, v.vr, x);
+            }
+        }
+        if let Some(law) = self.bit_law {
+            sc.bit.law = law;
+        }
+        sc.validate().map_err(|e| e.0)?;
+        Ok(sc)
+    }
+
+    /// Builds the run (steady-drilling equilibrium) if it is not there yet.
+    fn build(&mut self) -> Result<(), Error> {
+        if self.sim.is_some() {
+            return Ok(());
+        }
+        let sim = self
+            .scenario()
+            .and_then(|sc| Simulation::from_scenario(&sc, &self.inputs))
+            .map_err(|e| Error::new(format!("initialization: {e}")))?;
+        self.sensors = outputs::Sensors::at(&sim, |r| self.overrides[index(r)].unwrap_or(start(r)));
+        self.sim = Some(sim);
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Outputs and sensor readings from the simulation's state.
+    fn refresh_outputs(&mut self) {
+        let Some(sim) = self.sim.as_ref() else { return };
+        self.outputs = sim.outputs();
+        self.sensors.read(sim);
+    }
+}
+
+impl fmi2::Model for Drillstring {
+    const NAME: &'static str = MODEL_IDENTIFIER;
+    const GUID: &'static str = GUID;
+    const VARIABLES: &'static [Variable] = VARIABLES;
+    type State = DrillstringState;
+
+    fn instantiate(resources: Option<&Path>) -> Result<Drillstring, Error> {
+        let default_file = resources.map(|r| r.join("default_scenario.json"));
+        let base = match default_file.as_ref().filter(|f| f.exists()) {
+            Some(f) => Scenario::from_file(f).map_err(|e| Error::new(e.to_string()))?,
+            None => Scenario::paper(),
+        };
+        Ok(Drillstring {
+            resources: resources.map(Path::to_path_buf),
+            base,
+            file: None,
+            config_file: String::new(),
+            overrides: vec![None; VARIABLES.len()],
+            bit_law: None,
+            inputs: Drillstring::start_inputs(),
+            sim: None,
+            outputs: Outputs::default(),
+            sensors: outputs::Sensors::default(),
+            profile_file: String::new(),
+        })
+    }
+
+    fn number(&mut self, v: &Variable) -> Result<f64, Error> {
+        Ok(match v.causality {
+            Causality::Input => match v.vr {
+                vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed,
+                vr::WOB_SETPOINT => self.inputs.wob_setpoint,
+                _ => self.inputs.block_velocity,
+            },
+            Causality::Output => outputs::value(&self.outputs, &self.sensors, v.vr),
+            _ => match self.overrides[index(v.vr)] {
+                Some(x) => x,
+                None => {
+                    let mut sc = self.scenario()?;
+                    parameters::get(&mut sc, v.vr).unwrap_or(v.start)
+                }
+            },
+        })
+    }
+
+    fn set_number(&mut self, v: &Variable, x: f64, phase: Phase) -> Result<(), Error> {
+        match v.vr {
+            vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed = x,
+            vr::WOB_SETPOINT => self.inputs.wob_setpoint = x,
+            vr::BLOCK_VELOCITY => self.inputs.block_velocity = x,
+            r => {
+                self.overrides[index(r)] = Some(x);
+                self.sim = None;
+            }
+        }
+        if phase == Phase::Initialization {
+            // Inputs change the steady start: build it again when asked.
+            self.sim = None;
+        } else if let Some(sim) = self.sim.as_mut() {
+            sim.model.set_inputs(&self.inputs);
+        }
+        Ok(())
+    }
+
+    fn string(&mut self, v: &Variable) -> Result<String, Error> {
+        Ok(match v.vr {
+            vr::PROFILE_FILE => self.profile_file.clone(),
+            vr::BIT_LAW => {
+                let given = self.file.as_ref().unwrap_or(&self.base).bit.law;
+                self.bit_law.unwrap_or(given).name().to_string()
+            }
+            _ => self.config_file.clone(),
+        })
+    }
+
+    fn set_string(&mut self, v: &Variable, text: &str) -> Result<(), Error> {
+        match v.vr {
+            vr::PROFILE_FILE => self.profile_file = text.to_string(),
+            vr::BIT_LAW => {
+                self.bit_law = Some(BitLawKind::parse(text)?);
+                self.sim = None;
+            }
+            _ => {
+                // Read it now, so that a missing or invalid file is reported at this call.
+                if let Err(e) = self
+                    .load_config(text)
+                    .and_then(|()| self.scenario().map(drop))
+                {
+                    let _ = self.load_config("");
+                    return Err(Error::new(e));
+                }
+                self.sim = None;
+            }
+        }
+        Ok(())
+    }
+
+    fn calculate_values(&mut self) -> Result<(), Error> {
+        self.build()
+    }
+
+    fn initialize(&mut self) -> Result<(), Error> {
+        self.build()
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| Error::new("no simulation (initialization failed)"))?;
+        sim.model.set_inputs(&self.inputs);
+        sim.step(h).map_err(|e| {
+            Error::discard(format!(
+                "step from {t} s by {h} s failed ({e}); the state at {t} s is kept"
+            ))
+        })?;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), Error> {
+        if self.profile_file.is_empty() {
+            return Ok(());
+        }
+        let contact = self.sim.as_ref().and_then(|s| s.model.contact.as_ref());
+        outputs::write_profile(&self.profile_file, contact)
+            .map_err(|e| Error::new(format!("profile_file {}: {e}", self.profile_file)))
+    }
+
+    fn reset(&mut self) {
+        self.sim = None;
+        self.config_file.clear();
+        self.file = None;
+        self.profile_file.clear();
+        self.overrides.iter_mut().for_each(|o| *o = None);
+        self.bit_law = None;
+        self.inputs = Drillstring::start_inputs();
+        self.outputs = Outputs::default();
+    }
+
+    fn save(&self) -> DrillstringState {
+        DrillstringState {
+            inputs: self.inputs,
+            config_file: self.config_file.clone(),
+            overrides: self.overrides.clone(),
+            bit_law: self.bit_law,
+            run: self.sim.as_ref().map(Simulation::save),
+        }
+    }
+
+    fn restore(&mut self, s: &DrillstringState) -> Result<(), Error> {
+        if s.overrides.len() != self.overrides.len() {
+            return Err(Error::new("the state is of another FMU version"));
+        }
+        let rebuild = self.config_file != s.config_file
+            || self.overrides != s.overrides
+            || self.bit_law != s.bit_law;
+        if self.config_file != s.config_file {
+            self.load_config(&s.config_file)?;
+        }
+        self.overrides = s.overrides.clone();
+        self.bit_law = s.bit_law;
+        self.inputs = s.inputs;
+        if rebuild {
+            self.sim = None;
+        }
+        match &s.run {
+            Some(run) => {
+                self.build()?;
+                if let Some(sim) = self.sim.as_mut() {
+                    sim.restore(run)?;
+                }
+                self.refresh_outputs();
+            }
+            None => self.sim = None,
+        }
+        Ok(())
+    }
+
+    fn range_note(&self, v: &Variable, x: f64) -> &'static str {
+        if v.causality == Causality::Input && x < 0.0 {
+            " (the model keeps the bit on bottom and turning forwards)"
+        } else {
+            ""
+        }
+    }
+}

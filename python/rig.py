@@ -101,9 +101,11 @@ def run_libcosim(controller, speed, torque0, stop, step, osp=OSP, fmpy_start=Fal
     same computation."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
 
+    log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_osp_config_file(str(osp))
     ds = ex.slave_index_from_instance_name("Drillstring")
     td = ex.slave_index_from_instance_name("TopDrive")

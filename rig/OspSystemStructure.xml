@@ -9,7 +9,7 @@
       <InitialValues>
         <InitialValue variable="controller"><String value="stiff_pi"/></InitialValue>
         <InitialValue variable="speed_setpoint"><Real value="3.141592653589793"/></InitialValue>
-        <InitialValue variable="surface_torque"><Real value="5845.8"/></InitialValue>
+        <InitialValue variable="surface_torque"><Real value="6733"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="Drillstring" source="../Drillstring.fmu">

@@ -1,5 +1,5 @@
 //! The 34 FMI 2.0 Co-Simulation functions, generic over the model: each checks its pointers,
-//! runs inside `catch_unwind` and hands safe Rust values to [`Instance`]. [`export_fmi2!`]
+//! runs inside `catch_unwind` and hands safe Rust values to [`Instance`]. [`export_fmi2!`](crate::export_fmi2)
 //! instantiates them for one model under their C names.
 
 use crate::logger::{sink, status_code};
@@ -86,7 +86,7 @@ fn null_argument<M: Model>(inst: &mut Instance<M>, call: &str) -> Status {
     inst.error(&format!("{call}: a required pointer argument is NULL"))
 }
 
-/// The generic functions behind [`export_fmi2!`], one per FMI function, named as in C.
+/// The generic functions behind [`export_fmi2!`](crate::export_fmi2), one per FMI function, named as in C.
 ///
 /// # Safety
 /// Each takes the arguments of the FMI 2.0 function of the same name, and is sound when the
@@ -632,22 +632,26 @@ pub mod raw {
 /// Exports the 34 FMI 2.0 Co-Simulation functions for a [`Model`](crate::Model) type, each a
 /// thin `extern "C"` wrapper of the generic function of the same name in the layer; invoke it
 /// once, in the crate built as the FMU's shared library. Each signature is checked against
-/// fmi-sys's typedef at compile time.
+/// fmi-sys's typedef at compile time. The wrappers take the importer's raw pointers as the
+/// standard defines them and pass them on; the layer checks them for NULL.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
         /// FMI 2.0 `fmi2GetTypesPlatform`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetTypesPlatform() -> $crate::c::fmi2String {
             $crate::raw::fmi2GetTypesPlatform()
         }
         /// FMI 2.0 `fmi2GetVersion`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetVersion() -> $crate::c::fmi2String {
             $crate::raw::fmi2GetVersion()
         }
         /// FMI 2.0 `fmi2SetDebugLogging`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetDebugLogging(
             comp: $crate::c::fmi2Component,
             logging_on: $crate::c::fmi2Boolean,
@@ -659,6 +663,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2Instantiate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2Instantiate(
             instance_name: $crate::c::fmi2String,
             fmu_type: $crate::c::fmi2Type,
@@ -683,12 +688,14 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2FreeInstance`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2FreeInstance(comp: $crate::c::fmi2Component) {
             // SAFETY: the importer passes the arguments as the FMI 2.0 standard requires.
             unsafe { $crate::raw::fmi2FreeInstance::<$model>(comp) }
         }
         /// FMI 2.0 `fmi2SetupExperiment`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetupExperiment(
             comp: $crate::c::fmi2Component,
             tolerance_defined: $crate::c::fmi2Boolean,
@@ -711,6 +718,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2EnterInitializationMode`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2EnterInitializationMode(
             comp: $crate::c::fmi2Component,
         ) -> $crate::c::fmi2Status {
@@ -719,6 +727,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2ExitInitializationMode`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2ExitInitializationMode(
             comp: $crate::c::fmi2Component,
         ) -> $crate::c::fmi2Status {
@@ -727,18 +736,21 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2Terminate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2Terminate(comp: $crate::c::fmi2Component) -> $crate::c::fmi2Status {
             // SAFETY: the importer passes the arguments as the FMI 2.0 standard requires.
             unsafe { $crate::raw::fmi2Terminate::<$model>(comp) }
         }
         /// FMI 2.0 `fmi2Reset`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2Reset(comp: $crate::c::fmi2Component) -> $crate::c::fmi2Status {
             // SAFETY: the importer passes the arguments as the FMI 2.0 standard requires.
             unsafe { $crate::raw::fmi2Reset::<$model>(comp) }
         }
         /// FMI 2.0 `fmi2GetReal`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetReal(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -750,6 +762,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetReal`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetReal(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -761,6 +774,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetInteger`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetInteger(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -772,6 +786,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetInteger`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetInteger(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -783,6 +798,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetBoolean`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetBoolean(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -794,6 +810,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetBoolean`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetBoolean(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -805,6 +822,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetString`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetString(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -816,6 +834,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetString`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetString(
             comp: $crate::c::fmi2Component,
             vr: *const $crate::c::fmi2ValueReference,
@@ -827,6 +846,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetFMUstate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetFMUstate(
             comp: $crate::c::fmi2Component,
             state: *mut $crate::c::fmi2FMUstate,
@@ -836,6 +856,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetFMUstate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetFMUstate(
             comp: $crate::c::fmi2Component,
             state: $crate::c::fmi2FMUstate,
@@ -845,6 +866,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2FreeFMUstate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2FreeFMUstate(
             comp: $crate::c::fmi2Component,
             state: *mut $crate::c::fmi2FMUstate,
@@ -854,6 +876,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SerializedFMUstateSize`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SerializedFMUstateSize(
             comp: $crate::c::fmi2Component,
             state: $crate::c::fmi2FMUstate,
@@ -864,6 +887,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SerializeFMUstate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SerializeFMUstate(
             comp: $crate::c::fmi2Component,
             state: $crate::c::fmi2FMUstate,
@@ -875,6 +899,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2DeSerializeFMUstate`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2DeSerializeFMUstate(
             comp: $crate::c::fmi2Component,
             bytes: *const $crate::c::fmi2Byte,
@@ -886,6 +911,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetDirectionalDerivative`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetDirectionalDerivative(
             comp: $crate::c::fmi2Component,
             _unknown: *const $crate::c::fmi2ValueReference,
@@ -910,6 +936,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2SetRealInputDerivatives`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2SetRealInputDerivatives(
             comp: $crate::c::fmi2Component,
             _vr: *const $crate::c::fmi2ValueReference,
@@ -924,6 +951,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetRealOutputDerivatives`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetRealOutputDerivatives(
             comp: $crate::c::fmi2Component,
             _vr: *const $crate::c::fmi2ValueReference,
@@ -938,6 +966,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2DoStep`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2DoStep(
             comp: $crate::c::fmi2Component,
             t: $crate::c::fmi2Real,
@@ -949,12 +978,14 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2CancelStep`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2CancelStep(comp: $crate::c::fmi2Component) -> $crate::c::fmi2Status {
             // SAFETY: the importer passes the arguments as the FMI 2.0 standard requires.
             unsafe { $crate::raw::fmi2CancelStep::<$model>(comp) }
         }
         /// FMI 2.0 `fmi2GetStatus`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetStatus(
             comp: $crate::c::fmi2Component,
             _kind: $crate::c::fmi2StatusKind,
@@ -965,6 +996,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetRealStatus`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetRealStatus(
             comp: $crate::c::fmi2Component,
             kind: $crate::c::fmi2StatusKind,
@@ -975,6 +1007,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetIntegerStatus`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetIntegerStatus(
             comp: $crate::c::fmi2Component,
             _kind: $crate::c::fmi2StatusKind,
@@ -985,6 +1018,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetBooleanStatus`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetBooleanStatus(
             comp: $crate::c::fmi2Component,
             kind: $crate::c::fmi2StatusKind,
@@ -995,6 +1029,7 @@ macro_rules! export_fmi2 {
         }
         /// FMI 2.0 `fmi2GetStringStatus`.
         #[unsafe(no_mangle)]
+        #[allow(clippy::not_unsafe_ptr_arg_deref)] // the pointers' contract is the FMI standard's
         pub extern "C" fn fmi2GetStringStatus(
             comp: $crate::c::fmi2Component,
             _kind: $crate::c::fmi2StatusKind,

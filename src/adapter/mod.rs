@@ -3,8 +3,8 @@
 //! sensors. The layer (the `fmi2` crate) owns the state machine, the checks, logging and the
 //! serialized state; this room knows the drillstring and no C.
 //!
-//! - [`parameters`]: the value-reference → scenario map of the model constants;
-//! - [`outputs`]: the output table, the sensors and the contact profile file.
+//! - `parameters`: the value-reference → scenario map of the model constants;
+//! - `outputs`: the output table, the sensors and the contact profile file.
 
 mod outputs;
 mod parameters;

@@ -19,6 +19,7 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "Drillstring.fmu"
+TOPDRIVE = ROOT / "TopDrive.fmu"
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 SHORT = DATA / "short_string.json"
 
@@ -27,6 +28,12 @@ SHORT = DATA / "short_string.json"
 def fmu_path():
     assert FMU.exists(), "build it first: cargo run --release -p fmu"
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def topdrive_path():
+    assert TOPDRIVE.exists(), "build it first: cargo run --release -p fmu"
+    return str(TOPDRIVE)
 
 
 @pytest.fixture(scope="session")

@@ -1,19 +1,26 @@
-"""Drillstring.fmu passes fmpy's validation and FMU Manipulation Toolbox's checks."""
+"""Drillstring.fmu and TopDrive.fmu pass fmpy's validation and FMU Manipulation Toolbox's
+checks."""
 
 import subprocess
 import sys
 import pathlib
 
+import pytest
 from fmpy.validation import validate_fmu
 
 
-def test_fmpy_validate_finds_no_problem(fmu_path):
-    assert validate_fmu(fmu_path) == []
+@pytest.fixture(params=["Drillstring", "TopDrive"])
+def any_fmu(request, fmu_path, topdrive_path):
+    return {"Drillstring": fmu_path, "TopDrive": topdrive_path}[request.param]
 
 
-def test_fmutool_check_passes(fmu_path):
+def test_fmpy_validate_finds_no_problem(any_fmu):
+    assert validate_fmu(any_fmu) == []
+
+
+def test_fmutool_check_passes(any_fmu):
     fmutool = pathlib.Path(sys.executable).with_name("fmutool")
-    r = subprocess.run([str(fmutool), "-input", fmu_path, "-check"], capture_output=True, text=True)
+    r = subprocess.run([str(fmutool), "-input", any_fmu, "-check"], capture_output=True, text=True)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out
     assert "compliant with FMI-2.0" in out, out

@@ -10,6 +10,8 @@ use drive::{Controller, DriveState, TopDrive, Tuning};
 use fmi2::{Error, Phase, Variable};
 use std::path::Path;
 
+// Generated from modelDescription.xml: start values are the XML's literals (one is 2π).
+#[allow(clippy::approx_constant)]
 mod generated {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }

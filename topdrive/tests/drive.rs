@@ -141,10 +141,11 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> [f64; 4] {
             .unwrap();
         a.swap(col, p);
         b.swap(col, p);
+        let pivot = a[col];
         for row in col + 1..4 {
-            let m = a[row][col] / a[col][col];
-            for c in col..4 {
-                a[row][c] -= m * a[col][c];
+            let m = a[row][col] / pivot[col];
+            for (x, p) in a[row].iter_mut().zip(pivot).skip(col) {
+                *x -= m * p;
             }
             b[row] -= m * b[col];
         }

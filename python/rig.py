@@ -8,7 +8,9 @@ Build the FMUs and rig.ssp first: cargo run --release -p fmu.
 
 The stick-slip index (SSI) is (ω_max − ω_min)/(2 ω_mean) of the bit speed over the last
 `--window` seconds (20 s, the Drillstring FMU's own definition), from the samples at every
-communication point.
+communication point. The table also gives it for the bit speed's running 1 s mean, which
+leaves out the string's ~50 Hz torsional vibration at the bit (docs/rig.md) and keeps the
+stick-slip (periods of 10 s and more).
 """
 
 import argparse
@@ -63,6 +65,14 @@ def stick_slip_index(t, w, window=20.0):
     return (w[m].max() - w[m].min()) / (2.0 * w[m].mean())
 
 
+def running_mean(t, w, width=1.0):
+    """The mean of w over the `width` seconds up to each sample (from the first full width on):
+    (t, mean)."""
+    n = int(round(width / (t[1] - t[0])))
+    c = np.concatenate([[0.0], np.cumsum(w)])
+    return t[n - 1:], (c[n:] - c[:-n]) / n
+
+
 def run_fmpy(controller, speed, torque0, stop, step, ssp=SSP):
     """One rig run in fmpy.ssp from rig.ssp, its operating point set by its parameter set."""
     from fmpy.ssp import simulation as sim
@@ -89,7 +99,9 @@ def run_fmpy(controller, speed, torque0, stop, step, ssp=SSP):
         r = sim.simulate_ssp(str(ssp), stop_time=stop, step_size=step, parameter_set=params)
     finally:
         sim.set_value = set_value
-    # fmpy.ssp's row at time t holds the outputs after the step from t.
+    # fmpy.ssp's row at time t holds the outputs after the step from t; its loop, on a summed
+    # time, may take one step more than stop/step.
+    r = r[:int(round(stop / step))]
     out = {"time": r["time"] + step}
     out.update({name: np.array(r[f"{fmu}.{name}"]) for name, fmu in SIGNALS.items()})
     return out
@@ -160,36 +172,29 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     torque0 = steady_surface_torque(rpm(a.rpm))
     print(f"rig: {a.rpm:g} rpm, default WOB setpoint, {a.stop:g} s, step {a.step:g} s, {a.master}; "
-          f"steady surface torque {torque0 / 1e3:.3f} kN·m")
+          f"steady surface torque {torque0 / 1e3:.3f} kN·m", flush=True)
     runs = {}
     for c in a.controllers.split(","):
         t0 = time.time()
         runs[c] = run(c, a.rpm, a.stop, a.step, a.master, torque0)
         runs[c]["wall"] = time.time() - t0
-    header = f"| controller | SSI, last {a.window:g} s | bit speed min–max (rpm) | surface torque mean (kN·m) | its range (kN·m) | top speed min–max (rpm) | motor torque max (kN·m) | wall (s) |"
-    print(header)
+        print(f"  {c}: {runs[c]['wall']:.0f} s wall", flush=True)
+    print(f"| controller | SSI, last {a.window:g} s | SSI of the 1 s mean | bit speed min–max (rpm) | "
+          "surface torque mean, min–max (kN·m) | top speed min–max (rpm) | motor torque max (kN·m) | wall (s) |")
     print("|" + "---|" * 8)
-    base = None
-    lines = []
+    ssi = {}
     for c, r in runs.items():
-        t = r["time"]
+        t, w = r["time"], r["bit_angular_velocity"]
         m = t >= t[-1] - a.window + 1e-9
-        w = r["bit_angular_velocity"]
-        s = stick_slip_index(t, w, a.window)
-        base = s if base is None else base
-        ts = r["surface_torque"][m]
-        line = (f"| {c} | {s:.3f} | {w[m].min() * 30 / np.pi:.1f}–{w[m].max() * 30 / np.pi:.1f} | "
-                f"{ts.mean() / 1e3:.2f} | {ts.min() / 1e3:.2f}–{ts.max() / 1e3:.2f} | "
-                f"{r['top_drive_speed'][m].min() * 30 / np.pi:.1f}–{r['top_drive_speed'][m].max() * 30 / np.pi:.1f} | "
-                f"{np.abs(r['motor_torque'][m]).max() / 1e3:.2f} | {r['wall']:.0f} |")
-        print(line)
-        lines.append(",".join(str(x) for x in (c, s)))
-    if "stiff_pi" in runs:
-        for c in runs:
-            if c != "stiff_pi":
-                ratio = stick_slip_index(runs[c]["time"], runs[c]["bit_angular_velocity"], a.window) / \
-                    stick_slip_index(runs["stiff_pi"]["time"], runs["stiff_pi"]["bit_angular_velocity"], a.window)
-                print(f"{c}: SSI {ratio:.3f} of stiff_pi's")
+        ssi[c] = (stick_slip_index(t, w, a.window), stick_slip_index(*running_mean(t, w), a.window))
+        ts, top = r["surface_torque"][m], r["top_drive_speed"][m] * 30 / np.pi
+        print(f"| {c} | {ssi[c][0]:.3f} | {ssi[c][1]:.3f} | {w[m].min() * 30 / np.pi:.1f}–{w[m].max() * 30 / np.pi:.1f} | "
+              f"{ts.mean() / 1e3:.2f}, {ts.min() / 1e3:.2f}–{ts.max() / 1e3:.2f} | {top.min():.1f}–{top.max():.1f} | "
+              f"{np.abs(r['motor_torque'][m]).max() / 1e3:.2f} | {r['wall']:.0f} |")
+    for c in ssi:
+        if "stiff_pi" in ssi and c != "stiff_pi":
+            raw, mean = (ssi[c][k] / ssi["stiff_pi"][k] for k in (0, 1))
+            print(f"{c}: SSI {raw:.3f} of stiff_pi's, of the 1 s mean {mean:.3f}")
     with open(out / "rig.csv", "w") as f:
         names = ["time"] + [f"{c}.{s}" for c in runs for s in SIGNALS]
         f.write(",".join(names) + "\n")

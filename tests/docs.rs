@@ -1,5 +1,5 @@
 //! The documentation against the code: docs/fmi.md names every variable of the model
-//! description, the scenarios in docs/scenario.md are valid, and every relative link in README.md
+//! description, docs/rig.md every variable of TopDrive's, the scenarios in docs/scenario.md are valid, and every relative link in README.md
 //! and docs/ points at a file and heading that exist (docs/architecture.md, "Where the tests
 //! live").
 
@@ -15,17 +15,35 @@ fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// The names without a table row (`| \`name\` |`) in the page at `path`.
+fn missing_rows(path: &str, names: impl IntoIterator<Item = String>) -> Vec<String> {
+    let page = read(&root().join(path));
+    names
+        .into_iter()
+        .filter(|name| !page.contains(&format!("| `{name}` |")))
+        .collect()
+}
+
 #[test]
 fn fmi_page_names_every_variable() {
-    let page = read(&root().join("docs/fmi.md"));
-    let missing: Vec<&str> = VARIABLES
-        .iter()
-        .map(|v| v.name)
-        .filter(|name| !page.contains(&format!("| `{name}` |")))
-        .collect();
+    let missing = missing_rows("docs/fmi.md", VARIABLES.iter().map(|v| v.name.to_string()));
     assert!(
         missing.is_empty(),
         "docs/fmi.md has no table row for {missing:?}"
+    );
+}
+
+#[test]
+fn rig_page_names_every_topdrive_variable() {
+    let xml = read(&root().join("topdrive/modelDescription.xml"));
+    let description = fmi2_codegen::parse(&xml).expect("TopDrive's model description");
+    let missing = missing_rows(
+        "docs/rig.md",
+        description.variables.into_iter().map(|v| v.name),
+    );
+    assert!(
+        missing.is_empty(),
+        "docs/rig.md has no table row for {missing:?}"
     );
 }
 

@@ -14,7 +14,7 @@
 //! reference kernels (dual-number element and contact forces) at fixed 0.1 ms.
 
 use drillstring::config::Scenario;
-use drillstring::simulation::{Inputs, Outputs, Simulation};
+use drillstring::simulation::{Inputs, Outputs, ReferenceKernels, Simulation};
 use std::time::Instant;
 
 /// Outputs are compared every millisecond (also the communication step).
@@ -32,15 +32,19 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
     if !contact {
         sim.model.contact = None;
     }
-    if reference {
-        sim.model.use_reference_kernels();
-    }
     let start = t0.elapsed().as_secs_f64();
     let n = (horizon / SAMPLE).round() as usize;
     let mut samples = Vec::with_capacity(n);
     let t0 = Instant::now();
     for _ in 0..n {
-        sim.step(SAMPLE).expect("step");
+        if reference {
+            let h_max = sim.internal_step;
+            let mut model = ReferenceKernels::new(&mut sim.model);
+            sim.hht.advance(&mut model, SAMPLE, h_max)
+        } else {
+            sim.step(SAMPLE)
+        }
+        .expect("step");
         samples.push(sim.outputs());
     }
     let wall = t0.elapsed().as_secs_f64();

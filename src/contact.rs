@@ -97,8 +97,6 @@ pub struct WallContact {
     /// How far (m) a point may move along the hole before its cross-section is looked up again;
     /// the section's plane and frame change by κ·slack, the wall's offset by κ·slack²/2.
     pub slack: f64,
-    /// Evaluate with the dual-number path always (the unoptimised reference of the benchmark).
-    pub reference: bool,
     hole: Hole,
     points: Vec<Point>,
     /// The points of each element, a range of `points`.
@@ -140,7 +138,6 @@ impl WallContact {
             maxima,
             params,
             slack: 1e-3,
-            reference: false,
             hole,
             points,
             element_points,
@@ -239,10 +236,33 @@ impl WallContact {
         q: &[f64],
         v: &[f64],
         forces: &mut [f64],
+        tangent: Option<(&mut [f64], f64, f64)>,
+    ) {
+        self.add_loads_with::<false>(string, q, v, forces, tangent);
+    }
+
+    /// [`WallContact::add_loads`] with the forces always by dual numbers, as before the closed
+    /// form: the benchmark's unoptimised reference.
+    pub fn add_dual_loads(
+        &mut self,
+        string: &DrillString,
+        q: &[f64],
+        v: &[f64],
+        forces: &mut [f64],
+        tangent: Option<(&mut [f64], f64, f64)>,
+    ) {
+        self.add_loads_with::<true>(string, q, v, forces, tangent);
+    }
+
+    fn add_loads_with<const DUAL: bool>(
+        &mut self,
+        string: &DrillString,
+        q: &[f64],
+        v: &[f64],
+        forces: &mut [f64],
         mut tangent: Option<(&mut [f64], f64, f64)>,
     ) {
         let par = self.params;
-        let reference = self.reference;
         let mut k = tangent.as_ref().map(|_| ElementMatrix::zeros());
         // Points come element by element: gather and scatter once per element.
         for (e, range) in self.element_points.iter().enumerate() {
@@ -276,7 +296,7 @@ impl WallContact {
                         torque,
                         normal,
                         friction,
-                    }) = wall_load(p, sec, &g, ve, rp, &par, jac, reference)
+                    }) = wall_load::<DUAL>(p, sec, &g, ve, rp, &par, jac)
                     else {
                         continue;
                     };
@@ -312,10 +332,9 @@ struct PointLoad {
 }
 
 /// The load of one wall contact on a point; −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) into the matrix if
-/// `jacobian` gives (c_vel, c_pos, matrix). Dual numbers only when a Jacobian (or the reference)
-/// is asked; the matrix is kept out of the returned load, which is copied per contact.
-#[allow(clippy::too_many_arguments)]
-fn wall_load(
+/// `jacobian` gives (c_vel, c_pos, matrix). Dual numbers only when a Jacobian (or `DUAL`) is
+/// asked; the matrix is kept out of the returned load, which is copied per contact.
+fn wall_load<const DUAL: bool>(
     p: &Point,
     sec: &Section,
     gap: &crate::well::WallGap,
@@ -323,14 +342,13 @@ fn wall_load(
     rp: f64,
     par: &ContactParams,
     jacobian: Option<(f64, f64, &mut ElementMatrix)>,
-    reference: bool,
 ) -> Option<PointLoad> {
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
     let vel = centre(&p.s, ve);
     let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
-    if jacobian.is_none() && !reference {
+    if jacobian.is_none() && !DUAL {
         let n = [n3.x, n3.y, n3.z];
         let (force, torque, [normal, friction]) =
             contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;

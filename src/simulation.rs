@@ -75,9 +75,6 @@ pub struct Model {
     pub starts: [Vec3; 2],
     /// Measured depth of the bit at the start (m).
     pub start_md: f64,
-    /// Evaluate the residual with the dual-number kernels (the benchmark's unoptimised
-    /// reference, the code before the closed-form kernels and geometry caching).
-    reference_kernels: bool,
     path: WellPath,
     weight: Vec<f64>,
     damping: Vec<ElementMatrix>,
@@ -112,7 +109,6 @@ impl Model {
             bit_angle0: 0.0,
             starts: [Vec3::zeros(); 2],
             start_md: 0.0,
-            reference_kernels: false,
             path: path.clone(),
             weight,
             load_scale: 1.0,
@@ -124,16 +120,6 @@ impl Model {
             },
             params,
             string,
-        }
-    }
-
-    /// Switches to the unoptimised reference kernels (dual-number element and contact forces,
-    /// contact sections looked up every step), for the benchmark's before/after comparison.
-    pub fn use_reference_kernels(&mut self) {
-        self.reference_kernels = true;
-        if let Some(c) = self.contact.as_mut() {
-            c.reference = true;
-            c.slack = 0.0;
         }
     }
 
@@ -309,6 +295,73 @@ fn buoyed_weight(string: &DrillString, e: usize, params: &StringParams) -> f64 {
     (el.props.mass - params.mud_density * steel) * params.gravity
 }
 
+impl Model {
+    /// [`Dynamics::evaluate`] with the closed-form residual kernels, or with `DUAL` the
+    /// dual-number element and contact forces of [`ReferenceKernels`].
+    fn assemble<const DUAL: bool>(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        inertia: &mut [f64],
+        forces: &mut [f64],
+        mut tangent: Option<Tangent<'_>>,
+    ) {
+        inertia.fill(0.0);
+        // External weight and nodal loads first, the element forces are added to them.
+        let scale = self.load_scale;
+        for ((f, w), l) in forces.iter_mut().zip(&self.weight).zip(&self.nodal_loads) {
+            *f = -scale * (w + l);
+        }
+        let s = &self.string;
+        for (e, el) in s.elements.iter().enumerate() {
+            let (qe, ve, ae) = (s.gather(e, q), s.gather(e, v), s.gather(e, a));
+            let mut fi = [0.0; ELEMENT_DOFS];
+            let mut fe = [0.0; ELEMENT_DOFS];
+            let c = &self.damping[e];
+            if let Some(t) = tangent.as_mut() {
+                let mut k = ElementMatrix::zeros();
+                el.add_inertia_tangent(&qe, &ve, &ae, [t.c_acc, t.c_vel, t.c_pos], &mut fi, &mut k);
+                el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);
+                k += c * (t.w * t.c_vel);
+                s.scatter_matrix(e, &k, t.values);
+            } else if DUAL {
+                el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
+                el.add_elastic_force_dual(&qe, &mut fe);
+            } else {
+                el.add_forces(&qe, &ve, &ae, &mut fi, &mut fe);
+            }
+            let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
+            for (f, d) in fe.iter_mut().zip(damping.iter()) {
+                *f += d;
+            }
+            s.scatter(e, &fi, inertia);
+            s.scatter(e, &fe, forces);
+        }
+        for &(node, moment) in &self.nodal_moments {
+            add_moment(
+                node,
+                &(moment * scale),
+                q,
+                forces,
+                tangent.as_mut(),
+                self.pattern(),
+            );
+        }
+        if let Some(contact) = &mut self.contact {
+            let jac = tangent
+                .as_mut()
+                .map(|t| (&mut *t.values, t.w * t.c_vel, t.w * t.c_pos));
+            if DUAL {
+                contact.add_dual_loads(&self.string, q, v, forces, jac);
+            } else {
+                contact.add_loads(&self.string, q, v, forces, jac);
+            }
+        }
+        self.add_bit_load(q, v, forces, tangent.as_mut());
+    }
+}
+
 impl Dynamics for Model {
     fn dofs(&self) -> usize {
         self.string.dofs()
@@ -341,56 +394,9 @@ impl Dynamics for Model {
         a: &[f64],
         inertia: &mut [f64],
         forces: &mut [f64],
-        mut tangent: Option<Tangent<'_>>,
+        tangent: Option<Tangent<'_>>,
     ) {
-        inertia.fill(0.0);
-        // External weight and nodal loads first, the element forces are added to them.
-        let scale = self.load_scale;
-        for ((f, w), l) in forces.iter_mut().zip(&self.weight).zip(&self.nodal_loads) {
-            *f = -scale * (w + l);
-        }
-        let s = &self.string;
-        for (e, el) in s.elements.iter().enumerate() {
-            let (qe, ve, ae) = (s.gather(e, q), s.gather(e, v), s.gather(e, a));
-            let mut fi = [0.0; ELEMENT_DOFS];
-            let mut fe = [0.0; ELEMENT_DOFS];
-            let c = &self.damping[e];
-            if let Some(t) = tangent.as_mut() {
-                let mut k = ElementMatrix::zeros();
-                el.add_inertia_tangent(&qe, &ve, &ae, [t.c_acc, t.c_vel, t.c_pos], &mut fi, &mut k);
-                el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);
-                k += c * (t.w * t.c_vel);
-                s.scatter_matrix(e, &k, t.values);
-            } else if self.reference_kernels {
-                el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
-                el.add_elastic_force_dual(&qe, &mut fe);
-            } else {
-                el.add_forces(&qe, &ve, &ae, &mut fi, &mut fe);
-            }
-            let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
-            for (f, d) in fe.iter_mut().zip(damping.iter()) {
-                *f += d;
-            }
-            s.scatter(e, &fi, inertia);
-            s.scatter(e, &fe, forces);
-        }
-        for &(node, moment) in &self.nodal_moments {
-            add_moment(
-                node,
-                &(moment * scale),
-                q,
-                forces,
-                tangent.as_mut(),
-                self.pattern(),
-            );
-        }
-        if let Some(contact) = &mut self.contact {
-            let jac = tangent
-                .as_mut()
-                .map(|t| (&mut *t.values, t.w * t.c_vel, t.w * t.c_pos));
-            contact.add_loads(&self.string, q, v, forces, jac);
-        }
-        self.add_bit_load(q, v, forces, tangent.as_mut());
+        self.assemble::<false>(q, v, a, inertia, forces, tangent);
     }
 
     fn begin_step(&mut self, q: &[f64]) {
@@ -435,6 +441,72 @@ impl Dynamics for Model {
 
     fn set_load_scale(&mut self, scale: f64) {
         self.load_scale = scale;
+    }
+}
+
+/// The model evaluated as before the closed-form kernels and the geometry caching: element and
+/// contact forces by dual numbers, every contact point's section looked up at every step. The
+/// benchmark's unoptimised reference (`bench --compare`); the solver drives it like the model.
+pub struct ReferenceKernels<'a>(&'a mut Model);
+
+impl<'a> ReferenceKernels<'a> {
+    /// The model with its contact's sections no longer kept between steps.
+    pub fn new(model: &'a mut Model) -> Self {
+        if let Some(c) = model.contact.as_mut() {
+            c.slack = 0.0;
+        }
+        ReferenceKernels(model)
+    }
+}
+
+impl Dynamics for ReferenceKernels<'_> {
+    fn dofs(&self) -> usize {
+        self.0.dofs()
+    }
+
+    fn first_free(&self) -> usize {
+        self.0.first_free()
+    }
+
+    fn pattern(&self) -> &SparsePattern {
+        self.0.pattern()
+    }
+
+    fn drive(&self, t: f64, h: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        self.0.drive(t, h, q, v, a);
+    }
+
+    fn evaluate(
+        &mut self,
+        _t: f64,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        inertia: &mut [f64],
+        forces: &mut [f64],
+        tangent: Option<Tangent<'_>>,
+    ) {
+        self.0.assemble::<true>(q, v, a, inertia, forces, tangent);
+    }
+
+    fn begin_step(&mut self, q: &[f64]) {
+        self.0.begin_step(q);
+    }
+
+    fn end_step(&mut self, step: &StepEnd<'_>) {
+        self.0.end_step(step);
+    }
+
+    fn checkpoint(&mut self) {
+        self.0.checkpoint();
+    }
+
+    fn rollback(&mut self) {
+        self.0.rollback();
+    }
+
+    fn set_load_scale(&mut self, scale: f64) {
+        self.0.set_load_scale(scale);
     }
 }
 

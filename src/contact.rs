@@ -9,7 +9,7 @@
 #![deny(missing_docs)]
 
 use crate::autodiff::{Dual, Real, dot};
-use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, SLOTS, THETA, hermite};
+use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, MaterialPoint};
 use crate::string::DrillString;
 use crate::well::{Hole, Shape, Vec3, WellPath};
 
@@ -69,8 +69,7 @@ pub struct ContactState {
 /// A contact point: where on its element, and the hole geometry under it for this step.
 #[derive(Clone, Debug)]
 struct Point {
-    s: [f64; 4],
-    lin: [f64; 2],
+    at: MaterialPoint,
     md: f64,
     /// The path point at `md` and whether it has been computed.
     origin: Vec3,
@@ -119,10 +118,8 @@ impl WallContact {
             let first = if e == 0 { 0 } else { 1 };
             for k in first..=n {
                 let xi = -1.0 + 2.0 * k as f64 / n as f64;
-                let (s, _, _) = hermite(xi, el.le);
                 points.push(Point {
-                    s,
-                    lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+                    at: MaterialPoint::new(xi, el.le),
                     md: string.node_md[e] + (1.0 + xi) * el.le / 2.0,
                     origin: Vec3::zeros(),
                     axis: Vec3::zeros(),
@@ -218,7 +215,7 @@ impl WallContact {
         for (e, range) in self.element_points.iter().enumerate() {
             let qe = string.gather(e, q);
             for p in &mut self.points[range.clone()] {
-                let r = Vec3::from(centre(&p.s, &qe));
+                let r = Vec3::from(p.at.centre(&qe));
                 if p.tracked && (r - p.origin).dot(&p.axis).abs() < self.slack {
                     continue;
                 }
@@ -278,7 +275,7 @@ impl WallContact {
                     ..ContactState::default()
                 };
                 let Some(sec) = &p.section else { continue };
-                let d = Vec3::from(centre(&p.s, &qe)) - sec.origin;
+                let d = Vec3::from(p.at.centre(&qe)) - sec.origin;
                 let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
                 let (gap, second) = sec.shape.gaps(c, rp);
                 state.penetration = gap.penetration;
@@ -302,14 +299,7 @@ impl WallContact {
                     };
                     state.normal_force += normal;
                     state.friction_force += friction;
-                    for (kk, &slot) in SLOTS.iter().enumerate() {
-                        for i in 0..3 {
-                            fe[slot + i] -= p.s[kk] * force[i];
-                        }
-                    }
-                    for m in 0..2 {
-                        fe[THETA[m]] -= p.lin[m] * torque;
-                    }
+                    p.at.add_load(&force.map(|f| -f), -torque, &mut fe);
                     if let (Some((values, _, _)), Some(k)) = (tangent.as_mut(), k.as_ref()) {
                         string.scatter_matrix(e, k, values);
                     }
@@ -345,8 +335,8 @@ fn wall_load<const DUAL: bool>(
 ) -> Option<PointLoad> {
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
-    let vel = centre(&p.s, ve);
-    let spin = p.lin[0] * ve[THETA[0]] + p.lin[1] * ve[THETA[1]];
+    let vel = p.at.centre(ve);
+    let spin = p.at.angle(ve);
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
     if jacobian.is_none() && !DUAL {
         let n = [n3.x, n3.y, n3.z];
@@ -410,20 +400,14 @@ fn load_jacobian(
 ) {
     // Rows: the 3 force components and the torque; columns: ∂/∂(r, ṙ, θ̇).
     let row = |i: usize| if i < 3 { force[i].eps } else { torque.eps };
-    let row_weight = |dof: usize| -> Option<(usize, f64)> {
-        if let Some(k) = SLOTS.iter().position(|&s| dof >= s && dof < s + 3) {
-            return Some((dof - SLOTS[k], p.s[k]));
-        }
-        THETA.iter().position(|&t| t == dof).map(|m| (3, p.lin[m]))
-    };
     k.fill(0.0);
     for a in 0..ELEMENT_DOFS {
-        let Some((i, wa)) = row_weight(a) else {
+        let Some((i, wa)) = p.at.weight(a) else {
             continue;
         };
         let g = row(i);
         for b in 0..ELEMENT_DOFS {
-            let Some((j, wb)) = row_weight(b) else {
+            let Some((j, wb)) = p.at.weight(b) else {
                 continue;
             };
             // Column b is a position slot (j < 3) feeding r and ṙ, or a θ slot feeding θ̇.
@@ -440,17 +424,6 @@ fn load_jacobian(
 /// Σ du_i c_i: a linear form in the position duals.
 fn lin3(du: &[Dual<f64, 7>; 3], c: &Vec3) -> Dual<f64, 7> {
     du[0] * Dual::cst(c.x) + du[1] * Dual::cst(c.y) + du[2] * Dual::cst(c.z)
-}
-
-/// The pipe centre Σ S_k r_k at a contact point.
-fn centre(s: &[f64; 4], qe: &ElementVector) -> [f64; 3] {
-    let mut r = [0.0; 3];
-    for (k, &slot) in SLOTS.iter().enumerate() {
-        for i in 0..3 {
-            r[i] += s[k] * qe[slot + i];
-        }
-    }
-    r
 }
 
 /// The wall's force on the pipe centre and its torque about the pipe axis (docs/physics.md,

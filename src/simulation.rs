@@ -2,7 +2,7 @@
 //! bit and the driven top node; its static equilibrium, `step(h)` with internal sub-steps, and
 //! the outputs (docs/physics.md; the inputs and outputs: docs/fmi.md).
 
-use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
+use crate::beam::{ELEMENT_DOFS, ElementMatrix, MaterialPoint, NODE_DOFS};
 use crate::bit::{BitLaw, BitLoad, BitState, DetournayBit, FormationBit, PaperBit};
 use crate::config::{BitLawKind, Scenario};
 use crate::contact::{ContactParams, WallContact};
@@ -812,8 +812,7 @@ pub struct SavedState {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Probe {
     element: usize,
-    s: [f64; 4],
-    lin: [f64; 2],
+    at: MaterialPoint,
     axes: [Vec3; 3],
 }
 
@@ -957,12 +956,10 @@ impl Simulation {
             .position(|w| md >= w[0] && md <= w[1])?;
         let le = s.elements[e].le;
         let xi = 2.0 * (md - s.node_md[e]) / le - 1.0;
-        let (shape, _, _) = crate::beam::hermite(xi, le);
         let frame = self.model.path().at(md);
         Some(Probe {
             element: e,
-            s: shape,
-            lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+            at: MaterialPoint::new(xi, le),
             axes: [frame.tangent, frame.normal1, frame.normal2],
         })
     }
@@ -970,11 +967,8 @@ impl Simulation {
     /// A probe's velocity along the hole axis, along the two path normals, and its spin rate.
     pub fn probe_velocities(&self, p: &Probe) -> [f64; 4] {
         let ve = self.model.string.gather(p.element, self.hht.v());
-        let mut v = Vec3::zeros();
-        for (k, &slot) in crate::beam::SLOTS.iter().enumerate() {
-            v += Vec3::new(ve[slot], ve[slot + 1], ve[slot + 2]) * p.s[k];
-        }
-        let spin = p.lin[0] * ve[crate::beam::THETA[0]] + p.lin[1] * ve[crate::beam::THETA[1]];
+        let v = Vec3::from(p.at.centre(&ve));
+        let spin = p.at.angle(&ve);
         [
             v.dot(&p.axes[0]),
             v.dot(&p.axes[1]),

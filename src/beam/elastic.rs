@@ -3,7 +3,7 @@
 
 use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
-    SectionProps, Slope, THETA, interpolate,
+    SectionProps, Slope, THETA,
 };
 use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
 
@@ -74,8 +74,8 @@ pub(super) fn gradient(
 impl GaussPoint {
     /// u = (r', r'', θ') at this point.
     fn strain_state(&self, q: &ElementVector, le: f64) -> [f64; 7] {
-        let a = interpolate(&self.ds, q);
-        let b = interpolate(&self.dds, q);
+        let a = self.at.slope(q);
+        let b = self.at.slope_derivative(q);
         let th = (q[THETA[1]] - q[THETA[0]]) / le;
         [a[0], a[1], a[2], b[0], b[1], b[2], th]
     }
@@ -85,7 +85,7 @@ impl GaussPoint {
     pub(super) fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
         // r' and r'' terms of each slot in one pass over f.
         for (k, &slot) in SLOTS.iter().enumerate() {
-            let (a, b) = (scale * self.ds[k], scale * self.dds[k]);
+            let (a, b) = (scale * self.at.ds[k], scale * self.at.dds[k]);
             for i in 0..3 {
                 f[slot + i] += a * g[i] + b * g[3 + i];
             }
@@ -100,8 +100,8 @@ impl GaussPoint {
         let mut b = nalgebra::SMatrix::<f64, 7, ELEMENT_DOFS>::zeros();
         for (k, &slot) in super::SLOTS.iter().enumerate() {
             for i in 0..3 {
-                b[(i, slot + i)] = self.ds[k];
-                b[(3 + i, slot + i)] = self.dds[k];
+                b[(i, slot + i)] = self.at.ds[k];
+                b[(3 + i, slot + i)] = self.at.dds[k];
             }
         }
         b[(6, THETA[0])] = -1.0 / le;

@@ -8,7 +8,7 @@
 
 use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
-    SectionProps, Slope, THETA, interpolate, scatter,
+    SectionProps, Slope, THETA, scatter,
 };
 use crate::autodiff::{Real, dot, dotc};
 
@@ -47,29 +47,20 @@ impl GaussPoint {
         qd: &ElementVector,
         qdd: &ElementVector,
     ) -> ([f64; 3], [f64; 4], [f64; 4]) {
-        (
-            interpolate(&self.ds, q),
-            self.with_spin(qd),
-            self.with_spin(qdd),
-        )
+        (self.at.slope(q), self.with_spin(qd), self.with_spin(qdd))
     }
 
     /// (r', θ) of a rate (q̇ or q̈) at this point.
     pub(super) fn with_spin(&self, x: &ElementVector) -> [f64; 4] {
-        let r = interpolate(&self.ds, x);
-        [
-            r[0],
-            r[1],
-            r[2],
-            self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]],
-        ]
+        let r = self.at.slope(x);
+        [r[0], r[1], r[2], self.at.angle(x)]
     }
 
     /// Adds scale · Bvᵀ f with Bv = ∂v/∂q̇_e.
     pub(super) fn scatter_rotary(&self, f: &[f64; 4], scale: f64, out: &mut ElementVector) {
-        scatter(&self.ds, &f[0..3], scale, out);
-        out[THETA[0]] += scale * self.lin[0] * f[3];
-        out[THETA[1]] += scale * self.lin[1] * f[3];
+        scatter(&self.at.ds, &f[0..3], scale, out);
+        out[THETA[0]] += scale * self.at.lin[0] * f[3];
+        out[THETA[1]] += scale * self.at.lin[1] * f[3];
     }
 
     /// Bv = ∂v/∂q̇_e (4×14); its first three rows are also ∂r'/∂q_e.
@@ -77,11 +68,11 @@ impl GaussPoint {
         let mut b = nalgebra::SMatrix::<f64, 4, ELEMENT_DOFS>::zeros();
         for (k, &slot) in SLOTS.iter().enumerate() {
             for i in 0..3 {
-                b[(i, slot + i)] = self.ds[k];
+                b[(i, slot + i)] = self.at.ds[k];
             }
         }
-        b[(3, THETA[0])] = self.lin[0];
-        b[(3, THETA[1])] = self.lin[1];
+        b[(3, THETA[0])] = self.at.lin[0];
+        b[(3, THETA[1])] = self.at.lin[1];
         b
     }
 }

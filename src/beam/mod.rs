@@ -12,7 +12,7 @@ mod elastic;
 mod inertia;
 mod shape;
 
-pub use shape::{GAUSS, hermite};
+pub use shape::{GAUSS, MaterialPoint, hermite};
 
 use crate::well::PathPoint;
 
@@ -112,12 +112,7 @@ impl GaussFrame {
 struct GaussPoint {
     /// Quadrature weight times the Jacobian l_e/2.
     w: f64,
-    /// S_k, ∂S_k/∂s, ∂²S_k/∂s² for the four slots.
-    s: [f64; 4],
-    ds: [f64; 4],
-    dds: [f64; 4],
-    /// θ interpolation (1 − ξ)/2, (1 + ξ)/2.
-    lin: [f64; 2],
+    at: MaterialPoint,
     frame: GaussFrame,
 }
 
@@ -138,24 +133,18 @@ pub struct Element {
 impl Element {
     /// An element whose Gauss points carry the path frames `frame_at(s)` at arc length s ∈ [0, le].
     pub fn new(le: f64, props: SectionProps, frame_at: impl Fn(f64) -> GaussFrame) -> Self {
-        let gauss = GAUSS.map(|(xi, wq)| {
-            let (s, ds, dds) = hermite(xi, le);
-            GaussPoint {
-                w: wq * le / 2.0,
-                s,
-                ds,
-                dds,
-                lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
-                frame: frame_at((1.0 + xi) * le / 2.0),
-            }
+        let gauss = GAUSS.map(|(xi, wq)| GaussPoint {
+            w: wq * le / 2.0,
+            at: MaterialPoint::new(xi, le),
+            frame: frame_at((1.0 + xi) * le / 2.0),
         });
         let mut mass = [[0.0; 4]; 4];
         let mut load = [0.0; 4];
         for g in &gauss {
             for (i, row) in mass.iter_mut().enumerate() {
-                load[i] += g.w * g.s[i];
-                for (m, sj) in row.iter_mut().zip(g.s) {
-                    *m += g.w * props.mass * g.s[i] * sj;
+                load[i] += g.w * g.at.s[i];
+                for (m, sj) in row.iter_mut().zip(g.at.s) {
+                    *m += g.w * props.mass * g.at.s[i] * sj;
                 }
             }
         }
@@ -242,8 +231,8 @@ impl Element {
         self.add_translational_inertia(qdd, fi);
         let twist_rate = (q[THETA[1]] - q[THETA[0]]) / self.le;
         for g in &self.gauss {
-            let slope = Slope::new(interpolate(&g.ds, q), &g.frame);
-            let b = interpolate(&g.dds, q);
+            let slope = Slope::new(g.at.slope(q), &g.frame);
+            let b = g.at.slope_derivative(q);
             let grad = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
             g.scatter_strain(&grad, g.w, self.le, fe);
             let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
@@ -251,18 +240,6 @@ impl Element {
             g.scatter_rotary(&f, g.w, fi);
         }
     }
-}
-
-/// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
-#[inline(always)]
-fn interpolate(c: &[f64; 4], x: &ElementVector) -> [f64; 3] {
-    let mut r = [0.0; 3];
-    for (k, &slot) in SLOTS.iter().enumerate() {
-        for i in 0..3 {
-            r[i] += c[k] * x[slot + i];
-        }
-    }
-    r
 }
 
 /// f[slot_k + i] += scale c_k g_i: the transpose of [`interpolate`].

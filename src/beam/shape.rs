@@ -1,6 +1,8 @@
 //! Cubic Hermite shape functions of the ANCF element (docs/physics.md, "Element kinematics") and
 //! the quadrature.
 
+use super::{ElementVector, SLOTS, THETA};
+
 /// Four-point Gauss–Legendre rule on [−1, 1]: (ξ, weight). Exact for the constant mass matrix
 /// (degree 6) and for the bending and twist densities of a mildly stretched element.
 pub const GAUSS: [(f64, f64); 4] = [
@@ -36,6 +38,96 @@ pub fn hermite(xi: f64, le: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
         dd * h * (2.0 + 6.0 * xi),
     ];
     (s, ds, dds)
+}
+
+/// A material point of an element at ξ ∈ [−1, 1] (s = (1 + ξ) l_e/2): the Hermite shape values
+/// S_k and their s-derivatives for the four vector slots and the linear weights of θ_α, θ_β
+/// (docs/physics.md, "Element kinematics"). Gauss points, contact points and probes are all one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialPoint {
+    /// S_k(ξ).
+    pub s: [f64; 4],
+    /// ∂S_k/∂s.
+    pub ds: [f64; 4],
+    /// ∂²S_k/∂s².
+    pub dds: [f64; 4],
+    /// (1 − ξ)/2, (1 + ξ)/2: the weights of θ_α and θ_β.
+    pub lin: [f64; 2],
+}
+
+impl MaterialPoint {
+    /// The point at ξ of an element of length `le`.
+    pub fn new(xi: f64, le: f64) -> Self {
+        let (s, ds, dds) = hermite(xi, le);
+        MaterialPoint {
+            s,
+            ds,
+            dds,
+            lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
+        }
+    }
+
+    /// The centre line r = Σ S_k r_k here (ṙ from q̇).
+    #[inline(always)]
+    pub fn centre(&self, x: &ElementVector) -> [f64; 3] {
+        interpolate(&self.s, x)
+    }
+
+    /// The slope r' = Σ S'_k r_k here.
+    #[inline(always)]
+    pub fn slope(&self, x: &ElementVector) -> [f64; 3] {
+        interpolate(&self.ds, x)
+    }
+
+    /// r'' = Σ S''_k r_k here.
+    #[inline(always)]
+    pub fn slope_derivative(&self, x: &ElementVector) -> [f64; 3] {
+        interpolate(&self.dds, x)
+    }
+
+    /// The axial rotation θ here (θ̇ from q̇).
+    #[inline(always)]
+    pub fn angle(&self, x: &ElementVector) -> f64 {
+        self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]]
+    }
+
+    /// Adds the generalized forces of a force on the centre and a torque about the pipe axis
+    /// here: the transpose of [`MaterialPoint::centre`] and [`MaterialPoint::angle`].
+    #[inline(always)]
+    pub fn add_load(&self, force: &[f64; 3], torque: f64, f: &mut ElementVector) {
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            for i in 0..3 {
+                f[slot + i] += self.s[k] * force[i];
+            }
+        }
+        for m in 0..2 {
+            f[THETA[m]] += self.lin[m] * torque;
+        }
+    }
+
+    /// Which interpolated quantity element coordinate `dof` feeds here, and its weight:
+    /// (i, S_k) for component i of a vector slot k, (3, weight) for θ_α, θ_β.
+    pub fn weight(&self, dof: usize) -> Option<(usize, f64)> {
+        if let Some(k) = SLOTS.iter().position(|&s| dof >= s && dof < s + 3) {
+            return Some((dof - SLOTS[k], self.s[k]));
+        }
+        THETA
+            .iter()
+            .position(|&t| t == dof)
+            .map(|m| (3, self.lin[m]))
+    }
+}
+
+/// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
+#[inline(always)]
+fn interpolate(c: &[f64; 4], x: &ElementVector) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for (k, &slot) in SLOTS.iter().enumerate() {
+        for i in 0..3 {
+            r[i] += c[k] * x[slot + i];
+        }
+    }
+    r
 }
 
 #[cfg(test)]

@@ -18,6 +18,7 @@ pub mod feed;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod fmi2;
 pub mod indicators;
+pub mod lanes;
 pub mod packed_floats;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod simulation;

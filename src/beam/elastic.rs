@@ -6,8 +6,9 @@ use super::{
     SectionProps, Slope, THETA,
 };
 use crate::autodiff::{Real, dot, dotc, hessian_parts, seed1, seed2};
+use crate::lanes::{F4, Lane};
 
-/// Strain-energy density ½(EA ε² + E J κ² + G J_t κ_t²) at a point (docs/physics.md, "Strains"),
+/// Strain-energy density ½(EA ε² + E J κ² + F4 J_t κ_t²) at a point (docs/physics.md, "Strains"),
 /// as a function of u = (r', r'', θ').
 ///
 /// ε = |r'| − 1; κ² = |r' × r''|²/|r'|⁶ (frame-free); the twist κ_t = θ' − ψ' sin θ₂ + Ω·t uses
@@ -36,13 +37,15 @@ pub fn strain_energy_density<S: Real>(u: &[S; 7], fr: &GaussFrame, p: &SectionPr
 /// in closed form, at a slope whose geometry is known, with b = r'' and θ': ∂ε/∂r' = r'/|r'|;
 /// κ² = (A B − D²)/A³ with A = r'·r', B = r''·r'', D = r'·r''; κ_t = θ' + c q + w/n with
 /// c = z/(n ρ²), q = x y_s − y x_s, w = r'·Ω. The dual-number gradient is the reference.
+#[inline(always)]
 pub(super) fn gradient(
     s: &Slope,
-    b: &[f64; 3],
+    b: &[F4; 3],
     twist_rate: f64,
-    fr: &GaussFrame,
+    fr: &GaussFrame<F4>,
     p: &SectionProps,
-) -> [f64; 7] {
+) -> [F4; 7] {
+    use crate::lanes::dot;
     let (a, aa, inv_aa, inv_n) = (&s.a, s.aa, s.inv_aa, s.inv_n);
     let (x, y, c) = (s.x, s.y, s.c);
     let eps = s.n - 1.0;
@@ -55,7 +58,7 @@ pub(super) fn gradient(
     let w = dot(a, &fr.omega);
     let qv = x * ys - y * xs;
     let twist = twist_rate + c * qv + w * inv_n;
-    let mut g = [0.0; 7];
+    let mut g = [F4::default(); 7];
     for i in 0..3 {
         let d_eps = a[i] * inv_n;
         let d_k2_a =
@@ -71,6 +74,23 @@ pub(super) fn gradient(
     g
 }
 
+impl<S: Lane> GaussPoint<S> {
+    /// Adds scale · Bᵀ g, with B = ∂u/∂q_e (summed over the lanes).
+    #[inline(always)]
+    pub(super) fn scatter_strain(&self, g: &[S; 7], scale: S, le: f64, f: &mut ElementVector) {
+        // r' and r'' terms of each slot in one pass over f.
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            let (a, b) = (scale * self.at.ds[k], scale * self.at.dds[k]);
+            for i in 0..3 {
+                f[slot + i] += (a * g[i] + b * g[3 + i]).sum();
+            }
+        }
+        let t = (scale * g[6]).sum() / le;
+        f[THETA[0]] -= t;
+        f[THETA[1]] += t;
+    }
+}
+
 impl GaussPoint {
     /// u = (r', r'', θ') at this point.
     fn strain_state(&self, q: &ElementVector, le: f64) -> [f64; 7] {
@@ -78,21 +98,6 @@ impl GaussPoint {
         let b = self.at.slope_derivative(q);
         let th = (q[THETA[1]] - q[THETA[0]]) / le;
         [a[0], a[1], a[2], b[0], b[1], b[2], th]
-    }
-
-    /// Adds scale · Bᵀ g, with B = ∂u/∂q_e.
-    #[inline]
-    pub(super) fn scatter_strain(&self, g: &[f64; 7], scale: f64, le: f64, f: &mut ElementVector) {
-        // r' and r'' terms of each slot in one pass over f.
-        for (k, &slot) in SLOTS.iter().enumerate() {
-            let (a, b) = (scale * self.at.ds[k], scale * self.at.dds[k]);
-            for i in 0..3 {
-                f[slot + i] += a * g[i] + b * g[3 + i];
-            }
-        }
-        let t = scale * g[6] / le;
-        f[THETA[0]] -= t;
-        f[THETA[1]] += t;
     }
 
     /// B = ∂u/∂q_e (7×14).

@@ -8,9 +8,10 @@
 
 use super::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, GaussPoint, SLOTS,
-    SectionProps, Slope, THETA, scatter,
+    SectionProps, Slope, THETA,
 };
 use crate::autodiff::{Real, dot, dotc};
+use crate::lanes::{F4, Lane};
 
 /// Rotary kinetic metric m(r') (4×4) of T_rot = ½ ρJ |ṫ|² + ½ ρJ_p ω_t² (Eq. 9 integrated over
 /// the circular section, ρJ = ρJ_p/2), with ω_t = θ̇ − ψ̇ sin θ₂ = θ̇ + g·ṙ' in the path frame.
@@ -39,6 +40,29 @@ pub fn rotary_metric<S: Real>(a: &[S; 3], fr: &GaussFrame, p: &SectionProps) -> 
 
 type Metric<S> = [[S; 4]; 4];
 
+impl<S: Lane> GaussPoint<S> {
+    /// (r', θ) of a rate (q̇ or q̈) at this point.
+    #[inline(always)]
+    pub(super) fn with_spin(&self, x: &ElementVector) -> [S; 4] {
+        let [a, b, c] = self.at.slope(x);
+        [a, b, c, self.at.angle(x)]
+    }
+
+    /// Adds scale · Bvᵀ f with Bv = ∂v/∂q̇_e (summed over the lanes).
+    #[inline(always)]
+    pub(super) fn scatter_rotary(&self, f: &[S; 4], scale: S, out: &mut ElementVector) {
+        for (k, &slot) in SLOTS.iter().enumerate() {
+            let a = scale * self.at.ds[k];
+            for i in 0..3 {
+                out[slot + i] += (a * f[i]).sum();
+            }
+        }
+        for m in 0..2 {
+            out[THETA[m]] += (scale * self.at.lin[m] * f[3]).sum();
+        }
+    }
+}
+
 impl GaussPoint {
     /// (r', ṙ' and θ̇, r̈' and θ̈) at this point.
     fn rotary_state(
@@ -48,19 +72,6 @@ impl GaussPoint {
         qdd: &ElementVector,
     ) -> ([f64; 3], [f64; 4], [f64; 4]) {
         (self.at.slope(q), self.with_spin(qd), self.with_spin(qdd))
-    }
-
-    /// (r', θ) of a rate (q̇ or q̈) at this point.
-    pub(super) fn with_spin(&self, x: &ElementVector) -> [f64; 4] {
-        let r = self.at.slope(x);
-        [r[0], r[1], r[2], self.at.angle(x)]
-    }
-
-    /// Adds scale · Bvᵀ f with Bv = ∂v/∂q̇_e.
-    pub(super) fn scatter_rotary(&self, f: &[f64; 4], scale: f64, out: &mut ElementVector) {
-        scatter(&self.at.ds, &f[0..3], scale, out);
-        out[THETA[0]] += scale * self.at.lin[0] * f[3];
-        out[THETA[1]] += scale * self.at.lin[1] * f[3];
     }
 
     /// Bv = ∂v/∂q̇_e (4×14); its first three rows are also ∂r'/∂q_e.
@@ -108,15 +119,17 @@ fn quad(m: &Metric<f64>, v: &[f64; 4]) -> f64 {
 /// The rotary inertia force per length at a Gauss point in closed form (Eqs. 9, 11), with
 /// v = (ṙ', θ̇) and v̇ = (r̈', θ̈): for the diametral part f = ρJ [P r̈'/A − 2D P ṙ'/A²]
 /// (A = |r'|², D = r'·ṙ', P = I − r'r'ᵀ/A); for the spin part f_θ = ρJ_p ω̇ and
-/// f = ρJ_p [ω̇ g + ω (G − Gᵀ) ṙ'] with ω = θ̇ + g·ṙ', G = ∂g/∂r'. The dual-number force of
+/// f = ρJ_p [ω̇ g + ω (F4 − Gᵀ) ṙ'] with ω = θ̇ + g·ṙ', F4 = ∂g/∂r'. The dual-number force of
 /// [`Element::add_inertia_force_dual`] is the reference.
+#[inline(always)]
 pub(super) fn rotary_force(
     s: &Slope,
-    v: &[f64; 4],
-    vd: &[f64; 4],
-    fr: &GaussFrame,
+    v: &[F4; 4],
+    vd: &[F4; 4],
+    fr: &GaussFrame<F4>,
     p: &SectionProps,
-) -> [f64; 4] {
+) -> [F4; 4] {
+    use crate::lanes::dot;
     let ip = p.polar_inertia;
     let id = 0.5 * ip;
     let (a, inv_aa, c, h, grad_c) = (&s.a, s.inv_aa, s.c, &s.h, &s.grad_c);
@@ -129,7 +142,7 @@ pub(super) fn rotary_force(
     let cu = dot(grad_c, &u);
     let (tu, n1u) = (dot(&fr.t, &u), dot(&fr.n1, &u));
     let omega_dot = vd[3] + c * dot(h, &acc) + hu * cu;
-    let mut out = [0.0; 4];
+    let mut out = [F4::default(); 4];
     for i in 0..3 {
         let diametral = id
             * inv_aa

@@ -14,6 +14,7 @@ mod shape;
 
 pub use shape::{GAUSS, MaterialPoint, hermite};
 
+use crate::lanes::{F4, array3, dot, transpose};
 use crate::well::PathPoint;
 
 /// Coordinates per node: position (3), axial rotation (1), slope (3).
@@ -75,21 +76,22 @@ impl SectionProps {
 }
 
 /// The planned path's frame at a Gauss point, fixed to the material point (Lagrangian): T, N1,
-/// N2, their derivatives along s, and the Darboux vector.
+/// N2, their derivatives along s, and the Darboux vector; `GaussFrame<F4>` holds the frames of
+/// an element's Gauss points side by side.
 #[derive(Clone, Copy, Debug)]
-pub struct GaussFrame {
+pub struct GaussFrame<S = f64> {
     /// Tangent T.
-    pub t: [f64; 3],
+    pub t: [S; 3],
     /// First normal N1.
-    pub n1: [f64; 3],
+    pub n1: [S; 3],
     /// Second normal N2 = T × N1.
-    pub n2: [f64; 3],
+    pub n2: [S; 3],
     /// dT/ds = Ω × T.
-    pub dt: [f64; 3],
+    pub dt: [S; 3],
     /// dN1/ds = Ω × N1.
-    pub dn1: [f64; 3],
+    pub dn1: [S; 3],
     /// The Darboux vector Ω.
-    pub omega: [f64; 3],
+    pub omega: [S; 3],
 }
 
 impl GaussFrame {
@@ -107,13 +109,32 @@ impl GaussFrame {
     }
 }
 
-/// Shape data and frame at one quadrature point.
+/// Shape data and frame at one quadrature point; `GaussPoint<F4>` holds an element's four side
+/// by side, one lane each, for the residual kernel.
 #[derive(Clone, Copy, Debug)]
-struct GaussPoint {
+struct GaussPoint<S = f64> {
     /// Quadrature weight times the Jacobian l_e/2.
-    w: f64,
-    at: MaterialPoint,
-    frame: GaussFrame,
+    w: S,
+    at: MaterialPoint<S>,
+    frame: GaussFrame<S>,
+}
+
+impl GaussPoint<F4> {
+    fn lanes(gauss: &[GaussPoint; 4]) -> Self {
+        let vec3 = |f: fn(&GaussFrame) -> [f64; 3]| transpose(gauss.map(|g| f(&g.frame)));
+        GaussPoint {
+            w: F4(gauss.map(|g| g.w)),
+            at: MaterialPoint::lanes(&gauss.map(|g| g.at)),
+            frame: GaussFrame {
+                t: vec3(|f| f.t),
+                n1: vec3(|f| f.n1),
+                n2: vec3(|f| f.n2),
+                dt: vec3(|f| f.dt),
+                dn1: vec3(|f| f.dn1),
+                omega: vec3(|f| f.omega),
+            },
+        }
+    }
 }
 
 /// One beam element of reference length `le`, straight in its stress-free state.
@@ -124,6 +145,8 @@ pub struct Element {
     /// Cross-section properties.
     pub props: SectionProps,
     gauss: [GaussPoint; GAUSS.len()],
+    /// The same four side by side.
+    lanes: GaussPoint<F4>,
     /// ρA ∫ S_i S_j ds: the constant translational mass, per slot pair (times I₃).
     mass: [[f64; 4]; 4],
     /// ∫ S_k ds: the consistent load of a uniform distributed force.
@@ -151,6 +174,7 @@ impl Element {
         Element {
             le,
             props,
+            lanes: GaussPoint::lanes(&gauss),
             gauss,
             mass,
             load,
@@ -173,22 +197,23 @@ impl Element {
 /// components (x, y, z) in the path frame, |a|, and the twist coefficient c = z/(|a| ρ²) of
 /// ω_t = θ̇ + c h·ṙ' (ρ² = x² + y², h = x N1 − y T) with its gradient ∇c (docs/physics.md,
 /// "Strains" and "Energies, mass and forces").
+/// One lane per Gauss point.
 struct Slope {
-    a: [f64; 3],
-    aa: f64,
-    n: f64,
-    inv_n: f64,
-    inv_aa: f64,
-    x: f64,
-    y: f64,
-    c: f64,
-    h: [f64; 3],
-    grad_c: [f64; 3],
+    a: [F4; 3],
+    aa: F4,
+    n: F4,
+    inv_n: F4,
+    inv_aa: F4,
+    x: F4,
+    y: F4,
+    c: F4,
+    h: [F4; 3],
+    grad_c: [F4; 3],
 }
 
 impl Slope {
-    fn new(a: [f64; 3], fr: &GaussFrame) -> Self {
-        use crate::autodiff::dot;
+    #[inline(always)]
+    fn new(a: [F4; 3], fr: &GaussFrame<F4>) -> Self {
         let aa = dot(&a, &a);
         let n = aa.sqrt();
         let (x, y, z) = (dot(&a, &fr.t), dot(&a, &fr.n1), dot(&a, &fr.n2));
@@ -196,7 +221,7 @@ impl Slope {
         let (inv_n, inv_aa, inv_rho2) = (1.0 / n, 1.0 / aa, 1.0 / (x * x + y * y));
         let inv_n_rho2 = inv_n * inv_rho2;
         // ∇c = N2/(n ρ²) − z a/(n³ ρ²) − 2 z (x T + y N1)/(n ρ⁴)
-        let grad_c = std::array::from_fn(|i| {
+        let grad_c = array3(|i| {
             inv_n_rho2
                 * (fr.n2[i] - z * a[i] * inv_aa - 2.0 * z * (x * fr.t[i] + y * fr.n1[i]) * inv_rho2)
         });
@@ -209,7 +234,7 @@ impl Slope {
             x,
             y,
             c: z * inv_n_rho2,
-            h: std::array::from_fn(|i| x * fr.n1[i] - y * fr.t[i]),
+            h: array3(|i| x * fr.n1[i] - y * fr.t[i]),
             grad_c,
         }
     }
@@ -217,8 +242,8 @@ impl Slope {
 
 impl Element {
     /// Adds the inertia force M(q) q̈ + (quadratic-velocity terms) (Eqs. 9, 11) to `fi` and the
-    /// elastic force Q_e = ∂U_e/∂q (Eq. 12) to `fe`, in closed form and one pass over the Gauss
-    /// points sharing the slope's geometry. With q̇ = q̈ = 0, `fe` alone is the elastic force; with
+    /// elastic force Q_e = ∂U_e/∂q (Eq. 12) to `fe`, in closed form, the Gauss points in lanes
+    /// sharing the slope's geometry. With q̇ = q̈ = 0, `fe` alone is the elastic force; with
     /// any rates `fi` alone is the inertia force. The dual-number forces are the reference.
     pub fn add_forces(
         &self,
@@ -230,24 +255,13 @@ impl Element {
     ) {
         self.add_translational_inertia(qdd, fi);
         let twist_rate = (q[THETA[1]] - q[THETA[0]]) / self.le;
-        for g in &self.gauss {
-            let slope = Slope::new(g.at.slope(q), &g.frame);
-            let b = g.at.slope_derivative(q);
-            let grad = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
-            g.scatter_strain(&grad, g.w, self.le, fe);
-            let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
-            let f = inertia::rotary_force(&slope, &v, &vd, &g.frame, &self.props);
-            g.scatter_rotary(&f, g.w, fi);
-        }
-    }
-}
-
-/// f[slot_k + i] += scale c_k g_i: the transpose of [`interpolate`].
-#[inline(always)]
-fn scatter(c: &[f64; 4], g: &[f64], scale: f64, f: &mut ElementVector) {
-    for (k, &slot) in SLOTS.iter().enumerate() {
-        for i in 0..3 {
-            f[slot + i] += scale * c[k] * g[i];
-        }
+        let g = &self.lanes;
+        let slope = Slope::new(g.at.slope(q), &g.frame);
+        let b = g.at.slope_derivative(q);
+        let grad = elastic::gradient(&slope, &b, twist_rate, &g.frame, &self.props);
+        g.scatter_strain(&grad, g.w, self.le, fe);
+        let (v, vd) = (g.with_spin(qd), g.with_spin(qdd));
+        let f = inertia::rotary_force(&slope, &v, &vd, &g.frame, &self.props);
+        g.scatter_rotary(&f, g.w, fi);
     }
 }

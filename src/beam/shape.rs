@@ -2,6 +2,7 @@
 //! the quadrature.
 
 use super::{ElementVector, SLOTS, THETA};
+use crate::lanes::{F4, Lane, transpose};
 
 /// Four-point Gauss–Legendre rule on [−1, 1]: (ξ, weight). Exact for the constant mass matrix
 /// (degree 6) and for the bending and twist densities of a mildly stretched element.
@@ -42,17 +43,18 @@ pub fn hermite(xi: f64, le: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
 
 /// A material point of an element at ξ ∈ [−1, 1] (s = (1 + ξ) l_e/2): the Hermite shape values
 /// S_k and their s-derivatives for the four vector slots and the linear weights of θ_α, θ_β
-/// (docs/physics.md, "Element kinematics"). Gauss points, contact points and probes are all one.
+/// (docs/physics.md, "Element kinematics"). Gauss points, contact points and probes are all one;
+/// `MaterialPoint<F4>` holds four points side by side, one lane each.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MaterialPoint {
+pub struct MaterialPoint<S = f64> {
     /// S_k(ξ).
-    pub s: [f64; 4],
+    pub s: [S; 4],
     /// ∂S_k/∂s.
-    pub ds: [f64; 4],
+    pub ds: [S; 4],
     /// ∂²S_k/∂s².
-    pub dds: [f64; 4],
+    pub dds: [S; 4],
     /// (1 − ξ)/2, (1 + ξ)/2: the weights of θ_α and θ_β.
-    pub lin: [f64; 2],
+    pub lin: [S; 2],
 }
 
 impl MaterialPoint {
@@ -65,30 +67,6 @@ impl MaterialPoint {
             dds,
             lin: [(1.0 - xi) / 2.0, (1.0 + xi) / 2.0],
         }
-    }
-
-    /// The centre line r = Σ S_k r_k here (ṙ from q̇).
-    #[inline(always)]
-    pub fn centre(&self, x: &ElementVector) -> [f64; 3] {
-        interpolate(&self.s, x)
-    }
-
-    /// The slope r' = Σ S'_k r_k here.
-    #[inline(always)]
-    pub fn slope(&self, x: &ElementVector) -> [f64; 3] {
-        interpolate(&self.ds, x)
-    }
-
-    /// r'' = Σ S''_k r_k here.
-    #[inline(always)]
-    pub fn slope_derivative(&self, x: &ElementVector) -> [f64; 3] {
-        interpolate(&self.dds, x)
-    }
-
-    /// The axial rotation θ here (θ̇ from q̇).
-    #[inline(always)]
-    pub fn angle(&self, x: &ElementVector) -> f64 {
-        self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]]
     }
 
     /// Adds the generalized forces of a force on the centre and a torque about the pipe axis
@@ -118,16 +96,55 @@ impl MaterialPoint {
     }
 }
 
-/// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
-#[inline(always)]
-fn interpolate(c: &[f64; 4], x: &ElementVector) -> [f64; 3] {
-    let mut r = [0.0; 3];
-    for (k, &slot) in SLOTS.iter().enumerate() {
-        for i in 0..3 {
-            r[i] += c[k] * x[slot + i];
+impl MaterialPoint<F4> {
+    /// Four points side by side.
+    pub fn lanes(points: &[MaterialPoint; 4]) -> Self {
+        MaterialPoint {
+            s: transpose(points.map(|p| p.s)),
+            ds: transpose(points.map(|p| p.ds)),
+            dds: transpose(points.map(|p| p.dds)),
+            lin: transpose(points.map(|p| p.lin)),
         }
     }
-    r
+}
+
+impl<S: Lane> MaterialPoint<S> {
+    /// The centre line r = Σ S_k r_k here (ṙ from q̇).
+    #[inline(always)]
+    pub fn centre(&self, x: &ElementVector) -> [S; 3] {
+        interpolate(&self.s, x)
+    }
+
+    /// The slope r' = Σ S'_k r_k here.
+    #[inline(always)]
+    pub fn slope(&self, x: &ElementVector) -> [S; 3] {
+        interpolate(&self.ds, x)
+    }
+
+    /// r'' = Σ S''_k r_k here.
+    #[inline(always)]
+    pub fn slope_derivative(&self, x: &ElementVector) -> [S; 3] {
+        interpolate(&self.dds, x)
+    }
+
+    /// The axial rotation θ here (θ̇ from q̇).
+    #[inline(always)]
+    pub fn angle(&self, x: &ElementVector) -> S {
+        self.lin[0] * x[THETA[0]] + self.lin[1] * x[THETA[1]]
+    }
+}
+
+/// Σ_k c_k x[slot_k..slot_k+3]: a vector field interpolated from the element coordinates.
+#[inline(always)]
+fn interpolate<S: Lane>(c: &[S; 4], x: &ElementVector) -> [S; 3] {
+    [component(c, x, 0), component(c, x, 1), component(c, x, 2)]
+}
+
+/// Component i of [`interpolate`] (a function, not a closure, so that it is always inlined).
+#[inline(always)]
+fn component<S: Lane>(c: &[S; 4], x: &ElementVector, i: usize) -> S {
+    let [a, b, d, e] = SLOTS;
+    c[0] * x[a + i] + c[1] * x[b + i] + c[2] * x[d + i] + c[3] * x[e + i]
 }
 
 #[cfg(test)]

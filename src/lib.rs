@@ -17,6 +17,7 @@ pub mod contact;
 pub mod drilling;
 pub mod feed;
 pub mod indicators;
+pub mod lanes;
 pub mod packed_floats;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod simulation;

@@ -165,11 +165,9 @@ impl fmi2::Model for TopDriveModel {
         self.tuning = s.tuning;
         self.setpoint = s.setpoint;
         self.surface_torque = s.surface_torque;
-        self.drive = s.drive.map(|state| {
-            let mut d = TopDrive::steady(s.tuning, state.speed, state.integral);
-            d.state = state;
-            d
-        });
+        self.drive = s
+            .drive
+            .map(|state| TopDrive::steady(s.tuning, state.speed, state.integral));
         Ok(())
     }
 }

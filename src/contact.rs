@@ -226,32 +226,10 @@ impl WallContact {
     }
 
     /// Adds the contact loads as external forces (subtracted from `forces`) and, if asked, their
-    /// Jacobian −w (c_vel ∂Q/∂q̇ + c_pos ∂Q/∂q) to the iteration matrix.
-    pub fn add_loads(
-        &mut self,
-        string: &DrillString,
-        q: &[f64],
-        v: &[f64],
-        forces: &mut [f64],
-        tangent: Option<(&mut [f64], f64, f64)>,
-    ) {
-        self.add_loads_with::<false>(string, q, v, forces, tangent);
-    }
-
-    /// [`WallContact::add_loads`] with the forces always by dual numbers, as before the closed
-    /// form: the benchmark's unoptimised reference.
-    pub fn add_dual_loads(
-        &mut self,
-        string: &DrillString,
-        q: &[f64],
-        v: &[f64],
-        forces: &mut [f64],
-        tangent: Option<(&mut [f64], f64, f64)>,
-    ) {
-        self.add_loads_with::<true>(string, q, v, forces, tangent);
-    }
-
-    fn add_loads_with<const DUAL: bool>(
+    /// Jacobian −w (c_vel ∂Q/∂q̇ + c_pos ∂Q/∂q) to the iteration matrix. `DUAL` evaluates the
+    /// forces by dual numbers even without a Jacobian, as before the closed form: the benchmark's
+    /// unoptimised reference.
+    pub fn add_loads<const DUAL: bool>(
         &mut self,
         string: &DrillString,
         q: &[f64],

@@ -352,11 +352,7 @@ impl Model {
             let jac = tangent
                 .as_mut()
                 .map(|t| (&mut *t.values, t.w * t.c_vel, t.w * t.c_pos));
-            if DUAL {
-                contact.add_dual_loads(&self.string, q, v, forces, jac);
-            } else {
-                contact.add_loads(&self.string, q, v, forces, jac);
-            }
+            contact.add_loads::<DUAL>(&self.string, q, v, forces, jac);
         }
         self.add_bit_load(q, v, forces, tangent.as_mut());
     }

@@ -16,6 +16,7 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="N/m^e"/>
+    <Unit name="N.s/m^(e+1)"/>
     <Unit name="1"/>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -164,7 +165,7 @@
     <!-- 43 --><ScalarVariable name="step_tolerance" valueReference="139" causality="parameter" variability="fixed" initial="exact" description="local velocity error tolerance per step of error-controlled steps (m/s or rad/s: h |gamma - 1/2| |change of acceleration|); 0: fixed steps of internal_step">
       <Real unit="1" min="0" max="1" start="5e-5"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="contact_stiffness" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Hertz contact stiffness k of F = k delta^e + c d(delta)/dt">
+    <!-- 44 --><ScalarVariable name="contact_stiffness" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Hertz contact stiffness k of F = k delta^e + (c + c_HC delta^e) d(delta)/dt">
       <Real unit="N/m^e" min="0" max="1e12" start="5e6"/>
     </ScalarVariable>
     <!-- 45 --><ScalarVariable name="contact_exponent" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Hertz contact exponent e">
@@ -173,88 +174,91 @@
     <!-- 46 --><ScalarVariable name="contact_damping" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="contact damping c">
       <Real unit="N.s/m" min="0" max="1e9" start="1000"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="friction_coefficient" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient between pipe and wall">
+    <!-- 47 --><ScalarVariable name="contact_hc_damping" valueReference="140" causality="parameter" variability="fixed" initial="exact" description="Hunt-Crossley contact damping c_HC of F = k delta^e + (c + c_HC delta^e) d(delta)/dt: damping that grows with the indentation, no force jump at first touch (0: the paper's law)">
+      <Real unit="N.s/m^(e+1)" min="0" max="1e15" start="0"/>
+    </ScalarVariable>
+    <!-- 48 --><ScalarVariable name="friction_coefficient" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient between pipe and wall">
       <Real unit="1" min="0" max="2" start="0.2"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="rayleigh_alpha" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Rayleigh mass-proportional damping">
+    <!-- 49 --><ScalarVariable name="rayleigh_alpha" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Rayleigh mass-proportional damping">
       <Real unit="1/s" min="0" max="1000" start="0.017"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="rayleigh_beta" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Rayleigh stiffness-proportional damping">
+    <!-- 50 --><ScalarVariable name="rayleigh_beta" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Rayleigh stiffness-proportional damping">
       <Real unit="s" min="0" max="1" start="5e-5"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="hht_alpha" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="HHT-alpha numerical damping parameter">
+    <!-- 51 --><ScalarVariable name="hht_alpha" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="HHT-alpha numerical damping parameter">
       <Real unit="1" min="-0.3333333333333333" max="0" start="-0.3"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="bit_kf" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="formation contact stiffness k_f of the bit law">
+    <!-- 52 --><ScalarVariable name="bit_kf" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="formation contact stiffness k_f of the bit law">
       <Real unit="N/m" min="0" max="1e12" start="2.5e7"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="bit_x0" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="formation undulation amplitude x0 of the bit law">
+    <!-- 53 --><ScalarVariable name="bit_x0" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="formation undulation amplitude x0 of the bit law">
       <Real unit="m" min="0" max="1" start="0.001"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="bit_mu" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="torque coefficient mu_k of the bit law">
+    <!-- 54 --><ScalarVariable name="bit_mu" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="torque coefficient mu_k of the bit law">
       <Real unit="m" min="0" max="10" start="0.04"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="bit_alpha1" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="alpha1 of the bit torque law">
+    <!-- 55 --><ScalarVariable name="bit_alpha1" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="alpha1 of the bit torque law">
       <Real unit="s/rad" min="0" max="1000" start="2"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="bit_alpha2" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="alpha2 of the bit torque law">
+    <!-- 56 --><ScalarVariable name="bit_alpha2" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="alpha2 of the bit torque law">
       <Real unit="s2/rad2" min="0" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="mud_density" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="drilling fluid density for buoyancy (0: none)">
+    <!-- 57 --><ScalarVariable name="mud_density" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="drilling fluid density for buoyancy (0: none)">
       <Real unit="kg/m3" min="0" max="3000" start="0"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="bit_law" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="bit-rock law: formation (Khulief's formation spring with a drillability law), detournay (depth-of-cut law), prescribed (the paper's formula as a force, for comparison)">
+    <!-- 58 --><ScalarVariable name="bit_law" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="bit-rock law: formation (Khulief's formation spring with a drillability law), detournay (depth-of-cut law), prescribed (the paper's formula as a force, for comparison)">
       <String start="formation"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="autodriller" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="true: an autodriller feeds the string to hold wob_setpoint from the surface WOB (hook load); false: block_velocity is the feed">
+    <!-- 59 --><ScalarVariable name="autodriller" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="true: an autodriller feeds the string to hold wob_setpoint from the surface WOB (hook load); false: block_velocity is the feed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="max_block_velocity" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="the autodriller's largest block velocity">
+    <!-- 60 --><ScalarVariable name="max_block_velocity" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="the autodriller's largest block velocity">
       <Real unit="m/s" min="1e-6" max="1" start="0.02"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="formation_drillability" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="formation law: depth cut per revolution per newton of WOB (Bingham's drillability law, weight exponent 1)">
+    <!-- 61 --><ScalarVariable name="formation_drillability" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="formation law: depth cut per revolution per newton of WOB (Bingham's drillability law, weight exponent 1)">
       <Real unit="m/N" min="0" max="1e-3" start="3.5e-8"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="rock_specific_energy" valueReference="130" causality="parameter" variability="fixed" initial="exact" description="detournay: intrinsic specific energy of the rock epsilon">
+    <!-- 62 --><ScalarVariable name="rock_specific_energy" valueReference="130" causality="parameter" variability="fixed" initial="exact" description="detournay: intrinsic specific energy of the rock epsilon">
       <Real unit="Pa" displayUnit="MPa" min="1" max="1e10" start="6e7"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="cutting_force_ratio" valueReference="131" causality="parameter" variability="fixed" initial="exact" description="detournay: ratio zeta of the cutting force's axial to tangential component">
+    <!-- 63 --><ScalarVariable name="cutting_force_ratio" valueReference="131" causality="parameter" variability="fixed" initial="exact" description="detournay: ratio zeta of the cutting force's axial to tangential component">
       <Real unit="1" min="0" max="10" start="0.6"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="contact_stress" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="detournay: contact stress sigma at the cutters' wearflats">
+    <!-- 64 --><ScalarVariable name="contact_stress" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="detournay: contact stress sigma at the cutters' wearflats">
       <Real unit="Pa" displayUnit="MPa" min="0" max="1e10" start="6e7"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="wear_length" valueReference="133" causality="parameter" variability="fixed" initial="exact" description="detournay: total wearflat length l">
+    <!-- 65 --><ScalarVariable name="wear_length" valueReference="133" causality="parameter" variability="fixed" initial="exact" description="detournay: total wearflat length l">
       <Real unit="m" min="0" max="1" start="1.2e-3"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="wear_friction" valueReference="134" causality="parameter" variability="fixed" initial="exact" description="detournay: friction coefficient mu at the wearflats">
+    <!-- 66 --><ScalarVariable name="wear_friction" valueReference="134" causality="parameter" variability="fixed" initial="exact" description="detournay: friction coefficient mu at the wearflats">
       <Real unit="1" min="0" max="5" start="0.6"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="bit_geometry" valueReference="135" causality="parameter" variability="fixed" initial="exact" description="detournay: bit geometry factor gamma">
+    <!-- 67 --><ScalarVariable name="bit_geometry" valueReference="135" causality="parameter" variability="fixed" initial="exact" description="detournay: bit geometry factor gamma">
       <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="blades" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="detournay: number of blades n (the delay is one blade pass, 2 pi/n of rotation)">
+    <!-- 68 --><ScalarVariable name="blades" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="detournay: number of blades n (the delay is one blade pass, 2 pi/n of rotation)">
       <Integer min="1" max="32" start="4"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="ssi_window" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="window of the stick-slip index">
+    <!-- 69 --><ScalarVariable name="ssi_window" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="window of the stick-slip index">
       <Real unit="s" min="1e-3" max="3600" start="20"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="sensor_depth_1" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 1">
+    <!-- 70 --><ScalarVariable name="sensor_depth_1" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 1">
       <Real unit="m" min="-1000" max="50000" start="2726.0"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="sensor_depth_2" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 2">
+    <!-- 71 --><ScalarVariable name="sensor_depth_2" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 2">
       <Real unit="m" min="-1000" max="50000" start="4627.0"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="sensor_depth_3" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 3">
+    <!-- 72 --><ScalarVariable name="sensor_depth_3" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 3">
       <Real unit="m" min="-1000" max="50000" start="6017.0"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="sensor_depth_4" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 4">
+    <!-- 73 --><ScalarVariable name="sensor_depth_4" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="measured depth (at the start) of the string material point observed by sensor 4">
       <Real unit="m" min="-1000" max="50000" start="6175.0"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of a scenario JSON file (relative paths: the working directory, then the FMU resources); empty = the default scenario">
+    <!-- 74 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of a scenario JSON file (relative paths: the working directory, then the FMU resources); empty = the default scenario">
       <String start=""/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="profile_file" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="if set, a CSV written at fmi2Terminate: per contact point along the string, its md and the largest contact force, friction force and penetration over the run">
+    <!-- 75 --><ScalarVariable name="profile_file" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="if set, a CSV written at fmi2Terminate: per contact point along the string, its md and the largest contact force, friction force and penetration over the run">
       <String start=""/>
     </ScalarVariable>
   </ModelVariables>

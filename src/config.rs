@@ -12,6 +12,7 @@ use crate::constants::{self as c, Constant};
 use crate::contact::ContactParams;
 use crate::solver::HhtParams;
 use crate::string::Material;
+use crate::well::EllipseSearch;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -34,6 +35,13 @@ pub struct Scenario {
     pub survey_csv: Option<String>,
     pub hole: Vec<HoleEntry>,
     pub bit_depth: f64,
+    /// The bottom `gauge_length` metres above the bit, and the hole below it, are circular at
+    /// the bit's diameter: the hole the bit has just cut (m; 0: the sections as given).
+    #[serde(default)]
+    pub gauge_length: f64,
+    /// How the run starts: in steady drilling, or released at rest.
+    #[serde(default)]
+    pub start: StartKind,
     #[serde(default)]
     pub material: MaterialEntry,
     #[serde(default)]
@@ -68,6 +76,9 @@ pub struct StringEntry {
     pub mass_per_length: Option<f64>,
     #[serde(default)]
     pub inertia_per_length: Option<f64>,
+    /// Distance of the section's mass centre from its axis (m): a mass imbalance.
+    #[serde(default)]
+    pub eccentricity: f64,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
@@ -122,8 +133,11 @@ block!(
         stiffness: f64 = c::CONTACT_STIFFNESS.start,
         exponent: f64 = c::CONTACT_EXPONENT.start,
         damping: f64 = c::CONTACT_DAMPING.start,
+        hc_damping: f64 = c::CONTACT_HC_DAMPING.start,
         /// Contact points per element (evenly spaced, lower node included).
         points_per_element: usize = ContactParams::DEFAULT_POINTS_PER_ELEMENT,
+        /// How an elliptical wall's nearest point is found: ours, or the paper's (comparison).
+        ellipse_search: EllipseSearch = EllipseSearch::Nearest,
     }
 );
 block!(
@@ -140,6 +154,17 @@ block!(
         rayleigh_beta: f64 = c::RAYLEIGH_BETA.start,
     }
 );
+/// How a run starts (docs/physics.md, "The steady start" and "The start at rest").
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum StartKind {
+    /// In the equilibrium of steady drilling.
+    #[default]
+    Steady,
+    /// Released at rest from the string along the well's centre line, stretched by its weight.
+    Rest,
+}
+
 /// Which bit–rock law (docs/drilling.md): Khulief's formation spring with a drillability law,
 /// the depth-of-cut law, or the paper's formula read literally as a prescribed force.
 #[derive(Clone, Copy, Debug, Default, Deserialize, serde::Serialize, PartialEq, Eq)]
@@ -225,10 +250,11 @@ block!(
 /// The model constants that are FMI parameters, as scenario keys with their parameter. A
 /// scenario file that sets one is refused ([`Scenario::from_json`]); the FMU sets the
 /// [`Scenario`]'s field from the parameter.
-pub const PARAMETER_KEYS: [(&str, &str); 27] = [
+pub const PARAMETER_KEYS: [(&str, &str); 28] = [
     ("contact.stiffness", "contact_stiffness"),
     ("contact.exponent", "contact_exponent"),
     ("contact.damping", "contact_damping"),
+    ("contact.hc_damping", "contact_hc_damping"),
     ("friction.coefficient", "friction_coefficient"),
     ("damping.rayleigh_alpha", "rayleigh_alpha"),
     ("damping.rayleigh_beta", "rayleigh_beta"),
@@ -370,6 +396,7 @@ impl Scenario {
             if let Some(j) = s.inertia_per_length {
                 check(&f("inertia_per_length"), j, 0.0, false, 1e4)?;
             }
+            check(&f("eccentricity"), s.eccentricity, 0.0, true, s.od / 2.0)?;
         }
         let survey = match &self.survey {
             Some(v) if !v.is_empty() => v,
@@ -396,6 +423,7 @@ impl Scenario {
             }
         }
         check("bit_depth", self.bit_depth, 0.0, false, 50_000.0)?;
+        check("gauge_length", self.gauge_length, 0.0, true, self.bit_depth)?;
         if self.hole.is_empty() {
             return err("hole: at least one section is needed".into());
         }
@@ -472,6 +500,7 @@ impl Scenario {
         check_constant("contact.stiffness", k.stiffness, &c::CONTACT_STIFFNESS)?;
         check_constant("contact.exponent", k.exponent, &c::CONTACT_EXPONENT)?;
         check_constant("contact.damping", k.damping, &c::CONTACT_DAMPING)?;
+        check_constant("contact.hc_damping", k.hc_damping, &c::CONTACT_HC_DAMPING)?;
         if k.points_per_element == 0 || k.points_per_element > 50 {
             return err(format!(
                 "contact.points_per_element must be 1 to 50, got {}",

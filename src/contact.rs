@@ -11,7 +11,7 @@
 use crate::autodiff::{Dual, Real, dot};
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, SLOTS, THETA, hermite};
 use crate::string::DrillString;
-use crate::well::{Hole, Shape, Vec3, WellPath};
+use crate::well::{EllipseSearch, Hole, Shape, Vec3, WellPath};
 
 /// Contact and friction constants (paper values as defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,12 +22,16 @@ pub struct ContactParams {
     pub exponent: f64,
     /// Contact damping c (N·s/m).
     pub damping: f64,
+    /// Hunt–Crossley damping c_HC (N·s/m^(e+1)), the damping that grows with the indentation.
+    pub hc_damping: f64,
     /// Coulomb friction coefficient μ.
     pub friction: f64,
     /// Slip velocity v_s of the tanh regularization (m/s).
     pub slip_velocity: f64,
     /// Contact points per element, evenly spaced, the element's lower node included.
     pub points_per_element: usize,
+    /// How an elliptical wall's nearest point is found (a scenario key, `contact.ellipse_search`).
+    pub ellipse_search: EllipseSearch,
 }
 
 impl ContactParams {
@@ -46,9 +50,11 @@ impl Default for ContactParams {
             stiffness: c::CONTACT_STIFFNESS.start,
             exponent: c::CONTACT_EXPONENT.start,
             damping: c::CONTACT_DAMPING.start,
+            hc_damping: c::CONTACT_HC_DAMPING.start,
             friction: c::FRICTION_COEFFICIENT.start,
             slip_velocity: Self::DEFAULT_SLIP_VELOCITY,
             points_per_element: Self::DEFAULT_POINTS_PER_ELEMENT,
+            ellipse_search: EllipseSearch::Nearest,
         }
     }
 }
@@ -260,7 +266,7 @@ impl WallContact {
                 let Some(sec) = &p.section else { continue };
                 let d = Vec3::from(centre(&p.s, &qe)) - sec.origin;
                 let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
-                let (gap, second) = sec.shape.gaps(c, rp);
+                let (gap, second) = sec.shape.gaps_by(par.ellipse_search, c, rp);
                 state.penetration = gap.penetration;
                 if gap.penetration <= 0.0 {
                     continue;
@@ -437,7 +443,7 @@ fn centre(s: &[f64; 4], qe: &ElementVector) -> [f64; 3] {
 
 /// The wall's force on the pipe centre and its torque about the pipe axis (docs/physics.md,
 /// "Contact with the wall"):
-/// F_n = k δ^e + c δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε) v_s/|v_s| with
+/// F_n = k δ^e + (c + c_HC δ^e) δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε) v_s/|v_s| with
 /// the contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n); torque r_p (n × F_f)·T. Also
 /// the magnitudes F_n and |F_f| = μ F_n tanh(|v_s|/v_ε).
 pub fn contact_load<S: Real>(
@@ -450,7 +456,7 @@ pub fn contact_load<S: Real>(
     p: &ContactParams,
 ) -> Option<([S; 3], S, [f64; 2])> {
     let ddot = dot(n, vel);
-    let normal = S::cst(p.stiffness) * delta.powf(p.exponent) + S::cst(p.damping) * ddot;
+    let normal = normal_force(delta, ddot, p);
     if normal.value() <= 0.0 {
         return None;
     }
@@ -476,4 +482,11 @@ pub fn contact_load<S: Real>(
     let torque = S::cst(rp) * dot(&friction, &txn);
     let sizes = [normal.value(), -(scale * x).value()];
     Some((force, torque, sizes))
+}
+
+/// F_n = k δ^e + (c + c_HC δ^e) δ̇ (docs/physics.md [P20]): the paper's Eq. 17 with c_HC = 0,
+/// Hunt and Crossley's (1975) law with c = 0, whose force rises from zero at first touch.
+fn normal_force<S: Real>(delta: S, ddot: S, p: &ContactParams) -> S {
+    let elastic = delta.powf(p.exponent);
+    S::cst(p.stiffness) * elastic + (S::cst(p.damping) + S::cst(p.hc_damping) * elastic) * ddot
 }

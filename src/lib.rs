@@ -17,6 +17,7 @@ pub mod drilling;
 pub mod feed;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod fmi2;
+pub mod imbalance;
 pub mod indicators;
 pub mod packed_floats;
 #[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)

@@ -4,10 +4,11 @@
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
 use crate::bit::{BitLaw, BitLoad, BitState, DetournayBit, FormationBit, PaperBit};
-use crate::config::{BitLawKind, Scenario};
+use crate::config::{BitLawKind, Scenario, StartKind};
 use crate::contact::{ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
 use crate::feed::Autodriller;
+use crate::imbalance::Imbalance;
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepEnd, StepError, Tangent};
 use crate::string::{DrillString, FIRST_FREE, Material, SectionSpec};
 use crate::well::{Hole, HoleSection, Shape, Station, Vec3, WellPath};
@@ -63,11 +64,14 @@ pub struct Model {
     pub contact: Option<WallContact>,
     /// The bit on bottom, the hole it cuts and the feed, if drilling.
     pub drilling: Option<Drilling>,
+    /// Eccentric mass centres along the string, if any section has one.
+    pub imbalance: Option<Imbalance>,
     /// The WOB setpoint (N): the autodriller's, and the prescribed law's W0.
     pub wob_setpoint: f64,
     /// The block velocity input (m/s): the feed unless the autodriller feeds.
     block_velocity: f64,
-    /// Statics balances the start's steady bit load, a constant force.
+    /// Statics balances the revolution-averaged loads: the start's steady bit load, a constant
+    /// force, and no imbalance (its rotating load averages to zero).
     steady_bit_load: bool,
     /// Bit rotation angle at the start: the bit law sees the rotation since the start.
     pub bit_angle0: f64,
@@ -106,6 +110,7 @@ impl Model {
             nodal_moments: Vec::new(),
             contact: None,
             drilling: None,
+            imbalance: None,
             wob_setpoint: 0.0,
             block_velocity: 0.0,
             steady_bit_load: false,
@@ -374,6 +379,12 @@ impl Dynamics for Model {
             s.scatter(e, &fi, inertia);
             s.scatter(e, &fe, forces);
         }
+        if let Some(imbalance) = self.imbalance.as_ref().filter(|_| !self.steady_bit_load) {
+            let jac = tangent
+                .as_mut()
+                .map(|t| (&mut *t.values, [t.c_acc, t.c_vel, t.c_pos]));
+            imbalance.add_inertia(&self.string, (q, v, a), inertia, jac);
+        }
         for &(node, moment) in &self.nodal_moments {
             add_moment(
                 node,
@@ -556,7 +567,7 @@ impl Model {
             sc.mesh.max_element_length,
         )?;
         let q = string.reference_coordinates(&path);
-        let hole = Hole::new(
+        let mut hole = Hole::new(
             sc.hole
                 .iter()
                 .map(|h| HoleSection {
@@ -574,6 +585,10 @@ impl Model {
                 })
                 .collect(),
         )?;
+        if sc.gauge_length > 0.0 {
+            let bit_od = sc.string.last().map_or(0.0, |s| s.od);
+            hole = hole.with_gauge(sc.bit_depth - sc.gauge_length, bit_od / 2.0)?;
+        }
         let params = StringParams {
             gravity: GRAVITY,
             mud_density: sc.mud.density,
@@ -584,9 +599,11 @@ impl Model {
             stiffness: sc.contact.stiffness,
             exponent: sc.contact.exponent,
             damping: sc.contact.damping,
+            hc_damping: sc.contact.hc_damping,
             friction: sc.friction.coefficient,
             slip_velocity: sc.friction.slip_velocity,
             points_per_element: sc.contact.points_per_element,
+            ellipse_search: sc.contact.ellipse_search,
         };
         let b = &sc.bit;
         let paper = PaperBit {
@@ -597,6 +614,7 @@ impl Model {
             alpha2: b.alpha2,
         };
         let mut model = Model::new(string, &path, params).with_contact(hole, contact);
+        model.imbalance = Imbalance::new(&model.string, &path, |i| sc.string[i].eccentricity);
         let law: Box<dyn BitLaw> = match b.law {
             BitLawKind::Prescribed => Box::new(paper),
             BitLawKind::Formation => Box::new(FormationBit {
@@ -811,7 +829,27 @@ impl Simulation {
         Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
     }
 
-    /// A scenario's run, started in steady drilling at the given inputs.
+    /// Starts released at rest (docs/physics.md, "The start at rest"): the string on the well's
+    /// centre line, stretched by the soft-string tension of steady drilling so that the bit rests
+    /// on bottom with the steady WOB, untwisted, every velocity zero. From t = 0 the top drive
+    /// turns at its speed and the feed runs at the steady ROP; damping is frozen at the start.
+    pub fn at_rest(
+        mut model: Model,
+        mut q: Vec<f64>,
+        params: HhtParams,
+        internal_step: f64,
+    ) -> Result<Self, String> {
+        model.steady_drilling()?;
+        let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
+        model.soft_string_guess(&mut q);
+        for (theta, &t0) in q.iter_mut().skip(3).step_by(NODE_DOFS).zip(&untwisted) {
+            *theta = t0;
+        }
+        let v = vec![0.0; model.dofs()];
+        Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
+    }
+
+    /// A scenario's run at the given inputs, started as the scenario's `start` says.
     pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, String> {
         let (mut model, q) = Model::from_scenario(sc)?;
         model.set_inputs(inputs);
@@ -820,7 +858,10 @@ impl Simulation {
             step_tolerance: sc.solver.step_tolerance,
             ..HhtParams::with_alpha(sc.solver.hht_alpha)
         };
-        Simulation::steady(model, q, params, sc.solver.internal_step)
+        match sc.start {
+            StartKind::Steady => Simulation::steady(model, q, params, sc.solver.internal_step),
+            StartKind::Rest => Simulation::at_rest(model, q, params, sc.solver.internal_step),
+        }
     }
 
     /// The run's state.

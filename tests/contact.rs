@@ -9,7 +9,7 @@ use drillstring::contact::ContactParams;
 use drillstring::simulation::{Model, StringParams};
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material};
-use drillstring::well::{Hole, HoleSection, Shape, Vec3, WellPath};
+use drillstring::well::{EllipseSearch, Hole, HoleSection, Shape, Vec3, WellPath};
 
 fn circle(top: f64, bottom: f64, diameter: f64) -> HoleSection {
     HoleSection {
@@ -109,20 +109,46 @@ fn friction_torque_of_a_spinning_pipe() {
 /// them) matches finite differences of the same part of the residual.
 #[test]
 fn contact_and_paper_bit_jacobian_matches_finite_differences() {
-    contact_and_bit_jacobian(Box::new(PaperBit::default()));
+    contact_and_bit_jacobian(Box::new(PaperBit::default()), ContactParams::default());
 }
 
 #[test]
 fn contact_and_formation_bit_jacobian_matches_finite_differences() {
-    contact_and_bit_jacobian(Box::new(FormationBit::new(PaperBit::default())));
+    contact_and_bit_jacobian(
+        Box::new(FormationBit::new(PaperBit::default())),
+        ContactParams::default(),
+    );
 }
 
 #[test]
 fn contact_and_detournay_bit_jacobian_matches_finite_differences() {
-    contact_and_bit_jacobian(Box::new(DetournayBit::with_radius(0.1016)));
+    contact_and_bit_jacobian(
+        Box::new(DetournayBit::with_radius(0.1016)),
+        ContactParams::default(),
+    );
 }
 
-fn contact_and_bit_jacobian(law: Box<dyn BitLaw>) {
+#[test]
+fn stiff_hunt_crossley_contact_jacobian_matches_finite_differences() {
+    let stiff = ContactParams {
+        stiffness: 1e8,
+        damping: 0.0,
+        hc_damping: 5e8,
+        ..ContactParams::default()
+    };
+    contact_and_bit_jacobian(Box::new(FormationBit::new(PaperBit::default())), stiff);
+}
+
+#[test]
+fn paper_ellipse_search_jacobian_matches_finite_differences() {
+    let paper = ContactParams {
+        ellipse_search: EllipseSearch::Paper,
+        ..ContactParams::default()
+    };
+    contact_and_bit_jacobian(Box::new(FormationBit::new(PaperBit::default())), paper);
+}
+
+fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
     let path = straight_path(10.0, 40.0);
     let sections = [
         tube(0.1492, 0.1274, 40.0, Some(36.9)),
@@ -144,7 +170,7 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>) {
     .unwrap();
     let mut bare = Model::new(mesh(), &path, StringParams::default());
     let mut full = Model::new(mesh(), &path, StringParams::default())
-        .with_contact(hole, ContactParams::default())
+        .with_contact(hole, contact)
         .with_bit(law, 1e5);
     let mut q = mesh().reference_coordinates(&path);
     let n = q.len();

@@ -2,7 +2,7 @@
 //! against dense sampling of the boundary (docs/physics.md, "Contact with the wall"), and the gap
 //! derivatives against finite differences.
 
-use drillstring::well::{Shape, closest_point_on_ellipse};
+use drillstring::well::{Shape, closest_point_on_ellipse, paper_closest_point};
 
 /// Minimum distance from c to the ellipse by sampling: `samples` points around the whole
 /// boundary, then as many again within ±2 spacings of the best one.
@@ -55,23 +55,6 @@ fn nearest_point_is_global_minimum_over_the_whole_interior() {
     }
 }
 
-/// The paper's iteration: Newton on f(φ) = ∂d²/∂φ from φ0 = atan2(y, x) (its Eqs. 21–24;
-/// docs/physics.md, "Contact with the wall").
-fn paper_newton(a: f64, b: f64, c: [f64; 2]) -> [f64; 2] {
-    let mut phi = c[1].atan2(c[0]);
-    for _ in 0..100 {
-        let (s, co) = phi.sin_cos();
-        let f = 2.0 * (b * b - a * a) * s * co + 2.0 * a * c[0] * s - 2.0 * b * c[1] * co;
-        let df = 2.0 * (b * b - a * a) * (co * co - s * s) + 2.0 * (a * c[0] * co + b * c[1] * s);
-        let step = f / df;
-        phi -= step;
-        if step.abs() < 0.01f64.to_radians() {
-            break;
-        }
-    }
-    [a * phi.cos(), b * phi.sin()]
-}
-
 /// A 333.4 mm stabilizer in the paper's 453 × 337.36 mm hole, centre at (50, 2) mm: it presses
 /// into the wall along the minor axis by 9.4 mm, which the paper's start misses.
 #[test]
@@ -95,7 +78,7 @@ fn stabilizer_in_the_paper_ellipse_touches_the_minor_axis_wall() {
         "penetration {}",
         gap.penetration
     );
-    let p = paper_newton(a, b, c);
+    let p = paper_closest_point(a, b, c);
     let paper = rp - ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt();
     assert!(
         paper < -0.009,

@@ -749,6 +749,7 @@ fn parameter_slot(sc: &mut Scenario, r: u32) -> Option<&mut f64> {
         vr::CONTACT_STIFFNESS => &mut sc.contact.stiffness,
         vr::CONTACT_EXPONENT => &mut sc.contact.exponent,
         vr::CONTACT_DAMPING => &mut sc.contact.damping,
+        vr::CONTACT_HC_DAMPING => &mut sc.contact.hc_damping,
         vr::FRICTION_COEFFICIENT => &mut sc.friction.coefficient,
         vr::RAYLEIGH_ALPHA => &mut sc.damping.rayleigh_alpha,
         vr::RAYLEIGH_BETA => &mut sc.damping.rayleigh_beta,

@@ -22,6 +22,22 @@ pub enum Shape {
     },
 }
 
+/// How the nearest wall point of an elliptical section is found (docs/physics.md, "Contact with
+/// the wall"). A circle's is exact either way.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EllipseSearch {
+    /// The global minimum of the distance, and the far wall as a second contact ([`Shape::gaps`]).
+    #[default]
+    Nearest,
+    /// The paper's Newton on the angle from atan2 (its Eqs. 21–24), one wall only: it can stop on
+    /// a distance maximum and miss the minor-axis wall. For comparison with the paper only.
+    Paper,
+}
+
+/// Where a gauge section ends ([`Hole::with_gauge`]): the deepest measured depth a scenario has.
+const GAUGE_BOTTOM: f64 = 50_000.0;
+
 /// One hole section between two measured depths.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HoleSection {
@@ -65,6 +81,26 @@ impl Hole {
     /// The sections, sorted by depth.
     pub fn sections(&self) -> &[HoleSection] {
         &self.sections
+    }
+
+    /// The hole with a gauge section: from `top` down, circular of `radius` (the bit's: the hole
+    /// it has just cut and keeps cutting), the sections above clipped at `top`.
+    pub fn with_gauge(self, top: f64, radius: f64) -> Result<Self, String> {
+        let mut sections: Vec<HoleSection> = self
+            .sections
+            .into_iter()
+            .filter(|s| s.top < top)
+            .map(|s| HoleSection {
+                bottom: s.bottom.min(top),
+                ..s
+            })
+            .collect();
+        sections.push(HoleSection {
+            top,
+            bottom: GAUGE_BOTTOM,
+            shape: Shape::Circle { radius },
+        });
+        Hole::new(sections)
     }
 
     /// The section containing `md` (None above the hole, e.g. in the derrick, or in a gap).
@@ -144,6 +180,25 @@ impl Shape {
         (first, Some(ellipse_wall_gap(a, b, c, p, true, pipe_radius)))
     }
 
+    /// The walls the pipe touches as `search` finds them: [`Shape::gaps`], or the paper's one
+    /// wall from its Newton iteration ([`paper_closest_point`]).
+    #[inline]
+    pub fn gaps_by(
+        &self,
+        search: EllipseSearch,
+        c: [f64; 2],
+        pipe_radius: f64,
+    ) -> (WallGap, Option<WallGap>) {
+        match (search, *self) {
+            (EllipseSearch::Paper, Shape::Ellipse { a, b, .. }) => {
+                let p = paper_closest_point(a, b, c);
+                let inside = (c[0] / a).powi(2) + (c[1] / b).powi(2) <= 1.0;
+                (ellipse_wall_gap(a, b, c, p, inside, pipe_radius), None)
+            }
+            _ => self.gaps(c, pipe_radius),
+        }
+    }
+
     /// Unit vectors of the shape's axes in the global frame, from the path frame.
     pub fn axes(&self, frame: &PathPoint) -> (Vec3, Vec3) {
         let phi = match *self {
@@ -214,6 +269,30 @@ fn far_side_foot_point(a: f64, b: f64, x: f64, y: f64) -> Option<[f64; 2]> {
     // Put the point back on the curve against round-off near a double root.
     let k = ((p[0] / a).powi(2) + (p[1] / b).powi(2)).sqrt();
     Some([p[0] / k, p[1] / k])
+}
+
+/// The paper's wall point (its Eqs. 21–24): Newton on f(φ) = ∂d²/∂φ/2 for the point
+/// (a cos φ, b sin φ), from φ0 = atan2(c_y, c_x). It converges to the stationary point of the
+/// distance in whose basin φ0 lies, which need not be the minimum (docs/physics.md, "Contact with
+/// the wall"). The paper stops at a step below 0.01°; here the iteration goes on to round-off
+/// from the same start (the same stationary point) so that the gap's normal is exact for the
+/// Jacobian.
+pub fn paper_closest_point(a: f64, b: f64, c: [f64; 2]) -> [f64; 2] {
+    let mut phi = c[1].atan2(c[0]);
+    for _ in 0..100 {
+        let (s, co) = phi.sin_cos();
+        let f = (b * b - a * a) * s * co + a * c[0] * s - b * c[1] * co;
+        let df = (b * b - a * a) * (co * co - s * s) + a * c[0] * co + b * c[1] * s;
+        if df == 0.0 {
+            break;
+        }
+        let step = f / df;
+        phi -= step;
+        if step.abs() < 1e-14 {
+            break;
+        }
+    }
+    [a * phi.cos(), b * phi.sin()]
 }
 
 /// The point of the ellipse x²/a² + y²/b² = 1 (a ≥ b) nearest to `c` — the global minimum for

@@ -8,7 +8,9 @@ mod hole;
 mod path;
 mod survey;
 
-pub use hole::{Hole, HoleSection, Shape, WallGap, closest_point_on_ellipse};
+pub use hole::{
+    EllipseSearch, Hole, HoleSection, Shape, WallGap, closest_point_on_ellipse, paper_closest_point,
+};
 pub use path::{PathPoint, WellPath};
 pub use survey::{Station, direction};
 

@@ -3,6 +3,12 @@ paper's depths and at the bit, contact/friction/penetration maxima along the str
 trajectory, a time-step study, and a markdown report beside the paper's numbers.
 
 python python/run_cases.py --fmu Drillstring.fmu --horizon 200 --out out/cases
+
+With --matrix: the study of docs/paper_cases.md instead (paper_study.py): Cases I-III with the
+default bit law, each option of the experiment matrix on Cases I and II, three realizations of
+the default and of the best option, every number of the page's tables and its figures:
+
+python python/run_cases.py --matrix --horizon 200 --matrix-horizon 100 --workers 2 --out out/paper_study
 """
 
 import argparse
@@ -132,7 +138,18 @@ def main():
     ap.add_argument("--out", default="out/cases")
     ap.add_argument("--bit-law", choices=["formation", "detournay", "prescribed"], default="formation",
                     help="the bit law (docs/drilling.md; prescribed: the paper's formula as a force)")
+    ap.add_argument("--matrix", action="store_true",
+                    help="the study of docs/paper_cases.md (options x cases x realizations)")
+    ap.add_argument("--workers", type=int, default=1, help="--matrix: runs in parallel")
+    ap.add_argument("--matrix-horizon", type=float, default=100.0,
+                    help="--matrix: horizon of the options and the further realizations (s)")
+    ap.add_argument("--only", nargs="*", default=None,
+                    help="--matrix: run only these run keys (CASE_OPTION_rK), then report on all found")
     args = ap.parse_args()
+    if args.matrix:
+        import paper_study
+        paper_study.main(args)
+        return
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     resources = pathlib.Path(__file__).resolve().parents[1] / "resources"

@@ -1,0 +1,503 @@
+"""The study of docs/paper_cases.md: the paper's findings under the default bit law and the
+options that might explain the ellipse effect. Called by run_cases.py --matrix.
+
+Each run is Drillstring.fmu in fmpy from t = 0 to the horizon, one case (I: circle, II and III:
+the elliptical bottom) with one option (a scenario change and/or FMI parameters) in one
+realization (the communication step: the error-controlled steps end on different points, so
+round-off differences grow as they would from a perturbed start). A run's outputs are cached in
+OUT/runs/KEY.npz with its contact profile KEY_profile.csv; a cached run is not repeated.
+OUT/report_numbers.md gets every table of docs/paper_cases.md, OUT/*.png its figures.
+"""
+
+import json
+import os
+import pathlib
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+import fmpy
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+RESOURCES = pathlib.Path(__file__).resolve().parents[1] / "resources"
+CASE_FILES = {"I": "default_scenario.json", "II": "case2.json", "III": "case3.json"}
+DEPTHS = [2726.0, 4627.0, 6017.0, 6175.0]
+RPM = 30.0 / np.pi
+SKIP = 2.0  # s left out of spectra and amplitudes: the start
+# Communication steps of the realizations (s).
+REALIZATIONS = [2e-3, 2.5e-3, 4e-3]
+# Stiffer contact: k = 1e9 N/m^1.5, Hunt-Crossley damping for a restitution e_r = 0.5 at a
+# closing speed v = 0.1 m/s, c_HC = 3 k (1 - e_r^2) / (4 v) (Lankarani and Nikravesh).
+STIFF_K = 1e9
+STIFF_HC = 3.0 * STIFF_K * (1.0 - 0.5 ** 2) / (4.0 * 0.1)
+IMBALANCE_M = 1e-3  # eccentricity of every drill collar (m)
+GAUGE_M = 2.0  # gauge section above the bit (m)
+
+
+def with_imbalance(sc):
+    for s in sc["string"]:
+        if s["name"] == "drill collar":
+            s["eccentricity"] = IMBALANCE_M
+    return sc
+
+
+# name: (what, scenario change, FMI parameters)
+OPTIONS = {
+    "default": ("as specified", lambda sc: sc, {}),
+    "paper_search": ("the paper's ellipse search", lambda sc: {**sc, "contact": {
+        **sc.get("contact", {}), "ellipse_search": "paper"}}, {}),
+    "rest": ("start at rest", lambda sc: {**sc, "start": "rest"}, {}),
+    "gauge": (f"{GAUGE_M:g} m gauge section", lambda sc: {**sc, "gauge_length": GAUGE_M}, {}),
+    "imbalance": (f"{IMBALANCE_M * 1e3:g} mm collar imbalance", with_imbalance, {}),
+    "stiff": ("stiff Hunt-Crossley contact", lambda sc: sc,
+              {"contact_stiffness": STIFF_K, "contact_damping": 0.0, "contact_hc_damping": STIFF_HC}),
+}
+OUTPUTS = ["bit_axial_velocity", "bit_angular_velocity", "bit_depth", "hole_depth", "bit_north",
+           "bit_east", "bit_tvd", "weight_on_bit", "surface_torque", "max_contact_force",
+           "max_penetration", "steps_taken"]
+OUTPUTS += [f"sensor{k}_{c}" for k in range(1, 5)
+            for c in ["axial_velocity", "lateral_velocity_n1", "lateral_velocity_n2", "angular_velocity"]]
+
+
+def key(case, option, realization):
+    return f"{case}_{option}_r{realization}"
+
+
+def plan(horizon, matrix_horizon):
+    """The runs, (case, option, realization, horizon), in the order they are worth having: the
+    three cases over the full horizon, each option on Cases I and II and the default's further
+    realizations over the matrix's horizon."""
+    runs = [(c, "default", 0, horizon) for c in CASE_FILES]
+    for option in OPTIONS:
+        if option == "default":
+            continue
+        # The paper's search changes nothing in a circle: Case I is the default's.
+        cases = ["II"] if option == "paper_search" else ["I", "II"]
+        runs += [(c, option, 0, matrix_horizon) for c in cases]
+    runs += [(c, "default", k, matrix_horizon) for k in (1, 2) for c in ("I", "II")]
+    return runs
+
+
+def cached(out, case, option, realization, horizon):
+    path = out / "runs" / f"{key(case, option, realization)}.npz"
+    return path.exists() and float(np.load(path)["horizon"]) >= horizon
+
+
+def scenario_file(out, case, option):
+    sc = json.loads((RESOURCES / CASE_FILES[case]).read_text())
+    sc = OPTIONS[option][1](sc)
+    path = out / "scenarios" / f"{case}_{option}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(sc, indent=1))
+    return path
+
+
+def run_one(fmu, out, case, option, realization, horizon):
+    """One run through the FMU; returns (key, wall seconds)."""
+    k = key(case, option, realization)
+    runs = out / "runs"
+    start = {"config_file": str(scenario_file(out, case, option)),
+             "profile_file": str(runs / f"{k}_profile.csv"), **OPTIONS[option][2]}
+    for i, d in enumerate(DEPTHS, 1):
+        start[f"sensor_depth_{i}"] = d
+    t0 = time.time()
+    r = fmpy.simulate_fmu(fmu, stop_time=horizon, output_interval=REALIZATIONS[realization],
+                          start_values=start, output=OUTPUTS)
+    wall = time.time() - t0
+    np.savez_compressed(runs / f"{k}.npz", wall=wall, horizon=horizon,
+                        **{n: r[n] for n in r.dtype.names})
+    return k, wall
+
+
+def run_matrix(args, out):
+    runs_dir = out / "runs"
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    todo = [r for r in plan(args.horizon, args.matrix_horizon) if not cached(out, *r)]
+    if args.only is not None:
+        todo = [r for r in todo if key(*r[:3]) in args.only]
+    print(f"{len(todo)} runs to do ({sum(r[3] for r in todo):g} simulated s), {args.workers} at a time")
+    fmu = str(pathlib.Path(args.fmu).resolve())
+    with ProcessPoolExecutor(max_workers=args.workers) as pool:
+        jobs = {pool.submit(run_one, fmu, out, *r): r for r in todo}
+        for job in as_completed(jobs):
+            try:
+                k, wall = job.result()
+                print(f"  {k}: {wall:.0f} s wall", flush=True)
+            except Exception as e:  # a failed run is reported, the others go on
+                print(f"  {key(*jobs[job][:3])}: FAILED {e}", flush=True)
+
+
+def spectrum(t, x):
+    """Single-sided amplitude spectrum with a Hann window (a sine of amplitude A reads A)."""
+    keep = t >= SKIP
+    t, x = t[keep], np.asarray(x)[keep]
+    x = x - x.mean()
+    amp = 2.0 * np.abs(np.fft.rfft(x * np.hanning(len(x)))) / (0.5 * len(x))
+    return np.fft.rfftfreq(len(x), t[1] - t[0]), amp
+
+
+def peak(f, a, lo=0.02, hi=30.0):
+    band = (f >= lo) & (f <= hi)
+    i = np.argmax(np.where(band, a, -1.0))
+    return a[i], f[i]
+
+
+def path_tangent(sc, md):
+    """The planned path's tangent at md: the scenario's survey is one constant-curvature arc."""
+    (s0, s1) = sc["survey"][0], sc["survey"][-1]
+    inc = np.radians(s1["inc_deg"]) * min(md, s1["md"]) / s1["md"]
+    azi = np.radians(s1["azi_deg"])
+    return np.array([np.sin(inc) * np.cos(azi), np.sin(inc) * np.sin(azi), np.cos(inc)])
+
+
+def load(out, case, option, realization, horizon):
+    """A run's outputs up to `horizon` (None if it has not run that long)."""
+    path = out / "runs" / f"{key(case, option, realization)}.npz"
+    if not path.exists():
+        return None
+    r = np.load(path)
+    if r["time"][-1] < 0.999 * horizon:
+        return None
+    keep = r["time"] <= horizon + 1e-9
+    return {n: (r[n][keep] if r[n].ndim else r[n]) for n in r.files}
+
+
+def metrics(out, case, option, realization, horizon):
+    k = key(case, option, realization)
+    r = load(out, case, option, realization, horizon)
+    if r is None:
+        return None
+    # The profile holds the maxima of the whole run: of a longer run than the horizon, the
+    # contact rows below are over the whole run (said in the report).
+    prof = np.genfromtxt(out / "runs" / f"{k}_profile.csv", delimiter=",", names=True)
+    t = r["time"]
+    m = {"wall": float(r["wall"]) * horizon / float(r["horizon"]), "horizon": horizon,
+         "run_horizon": float(r["horizon"])}
+    f, a = spectrum(t, r["bit_axial_velocity"] * 1e3)
+    m["axial_peak"], m["axial_peak_f"] = peak(f, a)
+    keep = t >= SKIP
+    ax = r["bit_axial_velocity"][keep] * 1e3
+    m["axial_half_pp"] = 0.5 * (ax.max() - ax.min())
+    f, a = spectrum(t, r["bit_angular_velocity"] * RPM)
+    m["spin_peak"], m["spin_peak_f"] = peak(f, a)
+    m["spin_011"], m["spin_011_f"] = peak(f, a, 0.09, 0.13)
+    spin = r["bit_angular_velocity"][keep] * RPM
+    m["stuck"] = float(np.mean(spin < 5.0))
+    m["mean_rpm"] = float(spin.mean())
+    for i, d in enumerate(DEPTHS, 1):
+        n1, n2 = r[f"sensor{i}_lateral_velocity_n1"] * 1e3, r[f"sensor{i}_lateral_velocity_n2"] * 1e3
+        m[f"lat_max_{i}"] = float(np.max(np.hypot(n1, n2)[keep]))
+        m[f"lat_n1_peak_{i}"], m[f"lat_n1_f_{i}"] = peak(*spectrum(t, n1))
+        m[f"lat_n2_peak_{i}"], m[f"lat_n2_f_{i}"] = peak(*spectrum(t, n2))
+    # Anywhere along the string, from the output over time: of a run truncated to the horizon too.
+    m["force_max"] = 1e-3 * float(np.max(r["max_contact_force"]))
+    m["pen_max"] = 1e3 * float(np.max(r["max_penetration"]))
+    below = prof["md"] > 5900.0
+    m["force_below"] = 1e-3 * np.max(prof["max_contact_force"][below])
+    m["force_above"] = 1e-3 * np.max(prof["max_contact_force"][~below])
+    m["pen_below"] = 1e3 * np.max(prof["max_penetration"][below])
+    m["advance"] = 1e3 * (r["bit_depth"][-1] - r["bit_depth"][0])
+    # The drilled trajectory: the bit centre's offset from the planned path, averaged over the
+    # last 10 s (the whirl within the clearance averages out), mm.
+    sc = json.loads((RESOURCES / CASE_FILES[case]).read_text())
+    tan = path_tangent(sc, float(r["bit_depth"][0]))
+    p = np.stack([r["bit_north"], r["bit_east"], r["bit_tvd"]], axis=1)
+    d = p - p[0]
+    lateral = d - np.outer(d @ tan, tan)
+    late = t >= t[-1] - 10.0
+    m["dev"] = 1e3 * lateral[late].mean(axis=0)
+    m["dev_n"], m["dev_e"] = m["dev"][0], m["dev"][1]
+    m["excursion"] = 1e3 * float(np.max(np.linalg.norm(lateral, axis=1)))
+    gap = (r["hole_depth"] - r["bit_depth"]) * 1e3
+    m["gap_start"], m["gap_end"] = float(gap[t <= 1.0].mean()), float(gap[t >= t[-1] - 1.0].mean())
+    m["steps"] = float(r["steps_taken"][-1])
+    return m
+
+
+def torsional_and_axial_modes(case="I", n=3):
+    """First natural frequencies (Hz) of the string as uniform pieces by transfer matrices: torsion
+    and axial, top fixed (the top drive's speed and position are prescribed), bit free."""
+    sc = json.loads((RESOURCES / CASE_FILES[case]).read_text())
+    e = sc.get("material", {}).get("youngs_modulus", 210e9)
+    nu = sc.get("material", {}).get("poisson_ratio", 0.3)
+    g = e / (2.0 * (1.0 + nu))
+    pieces = []
+    for s in sc["string"]:
+        area = np.pi / 4.0 * (s["od"] ** 2 - s.get("id", 0.0) ** 2)
+        polar = np.pi / 32.0 * (s["od"] ** 4 - s.get("id", 0.0) ** 4)
+        rho = 7850.0
+        pieces.append((s["length"], g * polar, s.get("inertia_per_length", rho * polar),
+                       e * area, s.get("mass_per_length", rho * area)))
+
+    def end_load(w, stiff, inertia):
+        # State (displacement, force) from the top (0, 1) to the bit; the bit is free where the
+        # force there vanishes.
+        x = np.array([0.0, 1.0])
+        for length, *p in pieces:
+            s, rho = p[stiff], p[inertia]
+            kk = w * np.sqrt(rho / s)
+            c, sn = np.cos(kk * length), np.sin(kk * length)
+            x = np.array([[c, sn / (s * kk)], [-s * kk * sn, c]]) @ x
+        return x[1]
+
+    def roots(stiff, inertia):
+        w = np.linspace(1e-3, 2 * np.pi * 4.0, 40000)
+        v = np.array([end_load(x, stiff, inertia) for x in w])
+        out = []
+        for i in np.nonzero(np.sign(v[:-1]) != np.sign(v[1:]))[0]:
+            lo, hi = w[i], w[i + 1]
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if np.sign(end_load(mid, stiff, inertia)) == np.sign(end_load(lo, stiff, inertia)):
+                    lo = mid
+                else:
+                    hi = mid
+            out.append(0.5 * (lo + hi) / (2 * np.pi))
+        return out[:n]
+
+    return roots(0, 1), roots(2, 3)
+
+
+def spread(values, fmt="{:.3g}"):
+    vals = [v for v in values if v is not None]
+    if not vals:
+        return "–"
+    if len(vals) == 1:
+        return fmt.format(vals[0])
+    return f"{fmt.format(vals[0])} [{fmt.format(min(vals))}–{fmt.format(max(vals))}]"
+
+
+def findings(mi, mii):
+    """The paper's findings, each True/False for one pair (Case I, Case II) of runs."""
+    if mi is None or mii is None:
+        return None
+    extra = float(np.linalg.norm(mii["dev"] - mi["dev"]))
+    return {
+        "x3 axial peak": mii["axial_peak"] / mi["axial_peak"] >= 2.0,
+        "lower contact force below 5900 m": mii["force_max"] < mi["force_max"],
+        "1.6 mm extra lateral deviation": 0.5 <= extra <= 5.0,
+        "0.110 Hz spin peak only in the circle": mi["spin_011"] >= 2.0 * mii["spin_011"]
+        and abs(mi["spin_011_f"] - 0.110) <= 0.015,
+    }
+
+
+FINDINGS = ["x3 axial peak", "lower contact force below 5900 m", "1.6 mm extra lateral deviation",
+            "0.110 Hz spin peak only in the circle"]
+
+
+def report(out, args):
+    def collect(horizon):
+        have = {}
+        for case in CASE_FILES:
+            for option in OPTIONS:
+                for k in range(len(REALIZATIONS)):
+                    m = metrics(out, case, option, k, horizon)
+                    if m is not None:
+                        have[(case, option, k)] = m
+
+        def get(c, o, k=0):
+            # The paper's search changes nothing in a circle: Case I is the default's.
+            o = "default" if (c, o) == ("I", "paper_search") else o
+            return have.get((c, o, k))
+        return get
+
+    full, get = collect(args.horizon), collect(args.matrix_horizon)
+    torsion, axial = torsional_and_axial_modes()
+    lines = ["# The paper's findings under the default bit law (generated by run_cases.py --matrix)", "",
+             f"The three cases over {args.horizon:g} s (r0), the matrix and the realizations over the first "
+             f"{args.matrix_horizon:g} s; spectra and amplitudes after the first {SKIP:g} s; "
+             f"realizations r0, r1, r2: communication steps {', '.join(f'{x * 1e3:g}' for x in REALIZATIONS)} ms. "
+             "Contact maxima along the string (profile) are over each run's whole length; "
+             "'largest contact force' in the matrix is the output max_contact_force's maximum over the horizon.",
+             "",
+             f"First torsional modes of the string (top fixed, bit free): "
+             f"{', '.join(f'{x:.4f}' for x in torsion)} Hz; axial: {', '.join(f'{x:.3f}' for x in axial)} Hz.",
+             ""]
+
+    def table(title, rows, cols):
+        lines.extend([f"## {title}", "", "| quantity | " + " | ".join(c[0] for c in cols) + " |",
+                      "|---|" + "---|" * len(cols)])
+        for label, fn, fmt in rows:
+            cells = []
+            for _, runs in cols:
+                cells.append(spread([fn(m) if m is not None else None for m in runs], fmt))
+            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines.append("")
+
+    realizations = lambda c, o, g=get: [g(c, o, k) for k in range(len(REALIZATIONS))]  # noqa: E731
+    rows = [
+        ("bit axial velocity: spectral peak (mm/s)", lambda m: m["axial_peak"], "{:.3g}"),
+        ("  at (Hz)", lambda m: m["axial_peak_f"], "{:.3g}"),
+        ("bit axial velocity: half peak-to-peak (mm/s)", lambda m: m["axial_half_pp"], "{:.3g}"),
+        ("bit speed: spectral peak (rpm)", lambda m: m["spin_peak"], "{:.3g}"),
+        ("  at (Hz)", lambda m: m["spin_peak_f"], "{:.3g}"),
+        ("bit speed: largest amplitude in 0.09–0.13 Hz (rpm)", lambda m: m["spin_011"], "{:.3g}"),
+        ("  at (Hz)", lambda m: m["spin_011_f"], "{:.3g}"),
+        ("time stuck (bit < 5 rpm)", lambda m: 100 * m["stuck"], "{:.2g} %"),
+        ("largest contact force below 5900 m (kN)", lambda m: m["force_below"], "{:.3g}"),
+        ("largest contact force above 5900 m (kN)", lambda m: m["force_above"], "{:.3g}"),
+        ("largest penetration below 5900 m (mm)", lambda m: m["pen_below"], "{:.3g}"),
+        ("bit advance (mm)", lambda m: m["advance"], "{:.3g}"),
+        ("bit off the planned path at the end, north (mm)", lambda m: m["dev_n"], "{:.3g}"),
+        ("  east (mm)", lambda m: m["dev_e"], "{:.3g}"),
+        ("bit's largest lateral excursion (mm)", lambda m: m["excursion"], "{:.3g}"),
+        ("hole depth − bit depth, first / last second (mm)",
+         lambda m: m["gap_end"] - m["gap_start"], "{:+.3g}"),
+        ("wall time (s)", lambda m: m["wall"], "{:.0f}"),
+    ]
+    rows_matrix = [row for row in rows if "5900" not in row[0]] + [
+        ("largest contact force (kN)", lambda m: m["force_max"], "{:.3g}"),
+        ("largest penetration (mm)", lambda m: m["pen_max"], "{:.3g}")]
+    table(f"The three cases over {args.horizon:g} s, default (r0)", rows,
+          [(f"Case {c}", [full(c, "default", 0)]) for c in CASE_FILES])
+    table(f"The default over {args.matrix_horizon:g} s: r0 [min–max over r0, r1, r2]", rows_matrix,
+          [(f"Case {c}", realizations(c, "default")) for c in CASE_FILES])
+    lat_rows = []
+    for i, d in enumerate(DEPTHS, 1):
+        lat_rows += [(f"{d:.0f} m: largest lateral speed (mm/s)", lambda m, i=i: m[f"lat_max_{i}"], "{:.3g}"),
+                     (f"{d:.0f} m: N1 spectral peak (mm/s)", lambda m, i=i: m[f"lat_n1_peak_{i}"], "{:.3g}"),
+                     (f"{d:.0f} m: N1 peak at (Hz)", lambda m, i=i: m[f"lat_n1_f_{i}"], "{:.3g}"),
+                     (f"{d:.0f} m: N2 spectral peak (mm/s)", lambda m, i=i: m[f"lat_n2_peak_{i}"], "{:.3g}")]
+    table(f"Lateral velocities at the paper's depths over {args.horizon:g} s, default (r0)", lat_rows,
+          [(f"Case {c}", [full(c, "default", 0)]) for c in CASE_FILES])
+
+    # The matrix: Case II over Case I per option.
+    lines += [f"## The experiment matrix over {args.matrix_horizon:g} s: Case I / Case II per option (r0)", "",
+              "| option | axial peak I / II (mm/s) | II/I | largest contact force I / II (kN) | "
+              "extra lateral deviation II − I (mm) | 0.09–0.13 Hz spin amplitude I / II (rpm) | "
+              "stuck I / II | findings reproduced |", "|---|---|---|---|---|---|---|---|"]
+    for option, (what, _, _) in OPTIONS.items():
+        mi, mii = get("I", option), get("II", option)
+        if mi is None or mii is None:
+            lines.append(f"| {what} | – | – | – | – | – | – | not run |")
+            continue
+        fd = findings(mi, mii)
+        extra = float(np.linalg.norm(mii["dev"] - mi["dev"]))
+        yes = ", ".join(name for name in FINDINGS if fd[name]) or "none"
+        lines.append(
+            f"| {what} | {mi['axial_peak']:.3g} / {mii['axial_peak']:.3g} | "
+            f"{mii['axial_peak'] / mi['axial_peak']:.2f} | {mi['force_max']:.3g} / {mii['force_max']:.3g} | "
+            f"{extra:.3g} | {mi['spin_011']:.3g} / {mii['spin_011']:.3g} | "
+            f"{100 * mi['stuck']:.2g} % / {100 * mii['stuck']:.2g} % | {yes} |")
+    lines.append("")
+    # Robustness of the findings over the realizations of the default.
+    lines += ["## The findings over the realizations (default)", "",
+              "| finding | " + " | ".join(f"r{k}" for k in range(len(REALIZATIONS))) + " | robust |",
+              "|---|" + "---|" * (len(REALIZATIONS) + 1)]
+    pairs = [findings(get("I", "default", k), get("II", "default", k)) for k in range(len(REALIZATIONS))]
+    for name in FINDINGS:
+        cells = ["–" if p is None else ("yes" if p[name] else "no") for p in pairs]
+        done = [p for p in pairs if p is not None]
+        robust = "yes" if len(done) >= 3 and all(p[name] for p in done) else (
+            "no" if done else "–")
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {robust} |")
+    ratios = [get("II", "default", k)["axial_peak"] / get("I", "default", k)["axial_peak"]
+              for k in range(len(REALIZATIONS)) if get("I", "default", k) and get("II", "default", k)]
+    lines += ["", f"Axial spectral peak II/I over the realizations: {', '.join(f'{x:.2f}' for x in ratios)}.", ""]
+    table(f"Each option over {args.matrix_horizon:g} s (r0)", rows_matrix,
+          [(f"{c} {o}", [get(c, o)]) for o in OPTIONS if o != "default" for c in ("I", "II")
+           if not (c, o) == ("I", "paper_search")])
+    (out / "report_numbers.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    figures(out, get)
+
+
+def figures(out, get):
+    runs = {c: out / "runs" / f"{key(c, 'default', 0)}.npz" for c in CASE_FILES}
+    data = {c: np.load(p) for c, p in runs.items() if p.exists()}
+    if not data:
+        return
+    # Figs 19 and 21: the bit's axial and angular velocity spectra.
+    fig, ax = plt.subplots(2, 2, figsize=(14, 8))
+    for c, r in data.items():
+        t = r["time"]
+        ax[0][0].plot(t, r["bit_axial_velocity"] * 1e3, lw=0.4, label=f"Case {c}")
+        f, a = spectrum(t, r["bit_axial_velocity"] * 1e3)
+        ax[0][1].plot(f, a, lw=0.7, label=f"Case {c}")
+        ax[1][0].plot(t, r["bit_angular_velocity"] * RPM, lw=0.4, label=f"Case {c}")
+        f, a = spectrum(t, r["bit_angular_velocity"] * RPM)
+        ax[1][1].plot(f, a, lw=0.7, label=f"Case {c}")
+    ax[0][0].set(xlabel="time (s)", ylabel="bit axial velocity (mm/s)")
+    ax[0][1].set(xlabel="frequency (Hz)", ylabel="amplitude (mm/s)", xlim=(0, 5))
+    ax[1][0].set(xlabel="time (s)", ylabel="bit speed (rpm)")
+    ax[1][1].set(xlabel="frequency (Hz)", ylabel="amplitude (rpm)", xlim=(0, 1))
+    ax[1][1].axvline(0.110, color="k", ls=":", lw=0.8, label="0.110 Hz (paper)")
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "study_bit_spectra.png", dpi=90)
+    plt.close(fig)
+    # Figs 9-12: lateral velocities at the four depths.
+    fig, ax = plt.subplots(len(DEPTHS), 2, figsize=(14, 3 * len(DEPTHS)), squeeze=False)
+    for i, d in enumerate(DEPTHS, 1):
+        for j, comp in enumerate(["lateral_velocity_n1", "lateral_velocity_n2"]):
+            for c, r in data.items():
+                f, a = spectrum(r["time"], r[f"sensor{i}_{comp}"] * 1e3)
+                ax[i - 1][j].plot(f, a, lw=0.6, label=f"Case {c}")
+            ax[i - 1][j].set(title=f"{d:.0f} m, {comp.replace('_', ' ')}", xlabel="frequency (Hz)",
+                             ylabel="amplitude (mm/s)", xlim=(0, 5))
+            ax[i - 1][j].grid(True, alpha=0.3)
+            ax[i - 1][j].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "study_lateral_spectra.png", dpi=80)
+    plt.close(fig)
+    # Figs 15-17: contact force and penetration along the string.
+    fig, ax = plt.subplots(1, 2, figsize=(12, 6), sharey=True)
+    for c in data:
+        prof = np.genfromtxt(out / "runs" / f"{key(c, 'default', 0)}_profile.csv", delimiter=",", names=True)
+        ax[0].plot(np.maximum(prof["max_contact_force"], 0) * 1e-3, prof["md"], lw=0.8, label=f"Case {c}")
+        ax[1].plot(prof["max_penetration"] * 1e3, prof["md"], lw=0.8, label=f"Case {c}")
+    ax[0].set(xlabel="largest contact force (kN)", ylabel="measured depth (m)")
+    ax[1].set(xlabel="largest penetration (mm; < 0: the smallest gap)", xlim=(-20, None))
+    ax[0].invert_yaxis()
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend()
+    fig.tight_layout()
+    fig.savefig(out / "study_contact_profile.png", dpi=90)
+    plt.close(fig)
+    # Figs 22-23: the drilled trajectory, the bit centre off the planned path.
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
+    for c, r in data.items():
+        sc = json.loads((RESOURCES / CASE_FILES[c]).read_text())
+        tan = path_tangent(sc, float(r["bit_depth"][0]))
+        p = np.stack([r["bit_north"], r["bit_east"], r["bit_tvd"]], axis=1)
+        d = p - p[0]
+        lateral = (d - np.outer(d @ tan, tan)) * 1e3
+        ax[0].plot(lateral[:, 1], lateral[:, 0], lw=0.4, label=f"Case {c}")
+        ax[1].plot(r["time"], lateral[:, 0], lw=0.5, label=f"Case {c}")
+        ax[2].plot(r["time"], (d @ tan) * 1e3, lw=0.7, label=f"Case {c}")
+    ax[0].set(xlabel="east off the path (mm)", ylabel="north off the path (mm)", aspect="equal")
+    ax[1].set(xlabel="time (s)", ylabel="north off the path (mm)")
+    ax[2].set(xlabel="time (s)", ylabel="advance along the path (mm)")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "study_trajectory.png", dpi=90)
+    plt.close(fig)
+    # The matrix: the axial spectral peak per option and case.
+    fig, ax = plt.subplots(figsize=(10, 4))
+    names = list(OPTIONS)
+    for j, c in enumerate(["I", "II"]):
+        vals = [get(c, o)["axial_peak"] if get(c, o) else np.nan for o in names]
+        ax.bar(np.arange(len(names)) + 0.4 * j, vals, width=0.4, label=f"Case {c}")
+    ax.set_xticks(np.arange(len(names)) + 0.2, [OPTIONS[o][0] for o in names], rotation=15, fontsize=8)
+    ax.set_ylabel("bit axial velocity spectral peak (mm/s)")
+    ax.legend()
+    ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "study_matrix.png", dpi=90)
+    plt.close(fig)
+
+
+def main(args):
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    run_matrix(args, out)
+    report(out, args)

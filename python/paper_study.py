@@ -405,6 +405,16 @@ def report(out, args):
     figures(out, get)
 
 
+def save(fig, axes, path, dpi=90, fontsize=8):
+    """Grid and legend on every panel, then the figure to path."""
+    for a in np.ravel(axes):
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=fontsize)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
 def figures(out, get):
     runs = {c: out / "runs" / f"{key(c, 'default', 0)}.npz" for c in CASE_FILES}
     data = {c: np.load(p) for c, p in runs.items() if p.exists()}
@@ -425,12 +435,7 @@ def figures(out, get):
     ax[1][0].set(xlabel="time (s)", ylabel="bit speed (rpm)")
     ax[1][1].set(xlabel="frequency (Hz)", ylabel="amplitude (rpm)", xlim=(0, 1))
     ax[1][1].axvline(0.110, color="k", ls=":", lw=0.8, label="0.110 Hz (paper)")
-    for a in ax.flat:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "study_bit_spectra.png", dpi=90)
-    plt.close(fig)
+    save(fig, ax, out / "study_bit_spectra.png")
     # Figs 9-12: lateral velocities at the four depths.
     fig, ax = plt.subplots(len(DEPTHS), 2, figsize=(14, 3 * len(DEPTHS)), squeeze=False)
     for i, d in enumerate(DEPTHS, 1):
@@ -440,11 +445,7 @@ def figures(out, get):
                 ax[i - 1][j].plot(f, a, lw=0.6, label=f"Case {c}")
             ax[i - 1][j].set(title=f"{d:.0f} m, {comp.replace('_', ' ')}", xlabel="frequency (Hz)",
                              ylabel="amplitude (mm/s)", xlim=(0, 5))
-            ax[i - 1][j].grid(True, alpha=0.3)
-            ax[i - 1][j].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "study_lateral_spectra.png", dpi=80)
-    plt.close(fig)
+    save(fig, ax, out / "study_lateral_spectra.png", dpi=80)
     # Figs 15-17: contact force and penetration along the string.
     fig, ax = plt.subplots(1, 2, figsize=(12, 6), sharey=True)
     for c in data:
@@ -454,12 +455,7 @@ def figures(out, get):
     ax[0].set(xlabel="largest contact force (kN)", ylabel="measured depth (m)")
     ax[1].set(xlabel="largest penetration (mm; < 0: the smallest gap)", xlim=(-20, None))
     ax[0].invert_yaxis()
-    for a in ax:
-        a.grid(True, alpha=0.3)
-        a.legend()
-    fig.tight_layout()
-    fig.savefig(out / "study_contact_profile.png", dpi=90)
-    plt.close(fig)
+    save(fig, ax, out / "study_contact_profile.png", fontsize=10)
     # Figs 22-23: the drilled trajectory, the bit centre off the planned path.
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
     for c, r in data.items():
@@ -474,12 +470,7 @@ def figures(out, get):
     ax[0].set(xlabel="east off the path (mm)", ylabel="north off the path (mm)", aspect="equal")
     ax[1].set(xlabel="time (s)", ylabel="north off the path (mm)")
     ax[2].set(xlabel="time (s)", ylabel="advance along the path (mm)")
-    for a in ax:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "study_trajectory.png", dpi=90)
-    plt.close(fig)
+    save(fig, ax, out / "study_trajectory.png")
     # The matrix: the axial spectral peak per option and case.
     fig, ax = plt.subplots(figsize=(10, 4))
     names = list(OPTIONS)
@@ -488,11 +479,7 @@ def figures(out, get):
         ax.bar(np.arange(len(names)) + 0.4 * j, vals, width=0.4, label=f"Case {c}")
     ax.set_xticks(np.arange(len(names)) + 0.2, [OPTIONS[o][0] for o in names], rotation=15, fontsize=8)
     ax.set_ylabel("bit axial velocity spectral peak (mm/s)")
-    ax.legend()
-    ax.grid(True, axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "study_matrix.png", dpi=90)
-    plt.close(fig)
+    save(fig, ax, out / "study_matrix.png", fontsize=10)
 
 
 def main(args):

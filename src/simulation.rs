@@ -813,27 +813,21 @@ impl Simulation {
     /// gravity, wall contact and the bit's steady load, from the configuration q; damping is
     /// frozen there, and the cut and the feed start as if drilling had gone on forever.
     pub fn steady(
-        mut model: Model,
-        mut q: Vec<f64>,
+        model: Model,
+        q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
     ) -> Result<Self, String> {
-        model.steady_drilling()?;
-        let v = model.steady_velocity();
-        model.soft_string_guess(&mut q);
-        model.freeze_damping(&q);
-        model.steady_bit_load = true;
-        let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
-        model.steady_bit_load = false;
-        statics.map_err(|e| e.to_string())?;
-        Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
+        Simulation::start(StartKind::Steady, model, q, params, internal_step)
     }
 
-    /// Starts released at rest (docs/physics.md, "The start at rest"): the string on the well's
-    /// centre line, stretched by the soft-string tension of steady drilling so that the bit rests
-    /// on bottom with the steady WOB, untwisted, every velocity zero. From t = 0 the top drive
-    /// turns at its speed and the feed runs at the steady ROP; damping is frozen at the start.
-    pub fn at_rest(
+    /// Starts as `how` says: [`Simulation::steady`], or released at rest (docs/physics.md, "The
+    /// start at rest"): the string on the well's centre line, stretched by the soft-string
+    /// tension of steady drilling so that the bit rests on bottom with the steady WOB, untwisted,
+    /// every velocity zero; from t = 0 the top drive turns at its speed and the feed runs at the
+    /// steady ROP; damping is frozen at the start.
+    pub fn start(
+        how: StartKind,
         mut model: Model,
         mut q: Vec<f64>,
         params: HhtParams,
@@ -842,10 +836,23 @@ impl Simulation {
         model.steady_drilling()?;
         let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
         model.soft_string_guess(&mut q);
-        for (theta, &t0) in q.iter_mut().skip(3).step_by(NODE_DOFS).zip(&untwisted) {
-            *theta = t0;
-        }
-        let v = vec![0.0; model.dofs()];
+        let v = match how {
+            StartKind::Steady => {
+                let v = model.steady_velocity();
+                model.freeze_damping(&q);
+                model.steady_bit_load = true;
+                let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
+                model.steady_bit_load = false;
+                statics.map_err(|e| e.to_string())?;
+                v
+            }
+            StartKind::Rest => {
+                for (theta, &t0) in q.iter_mut().skip(3).step_by(NODE_DOFS).zip(&untwisted) {
+                    *theta = t0;
+                }
+                vec![0.0; model.dofs()]
+            }
+        };
         Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
     }
 
@@ -858,10 +865,7 @@ impl Simulation {
             step_tolerance: sc.solver.step_tolerance,
             ..HhtParams::with_alpha(sc.solver.hht_alpha)
         };
-        match sc.start {
-            StartKind::Steady => Simulation::steady(model, q, params, sc.solver.internal_step),
-            StartKind::Rest => Simulation::at_rest(model, q, params, sc.solver.internal_step),
-        }
+        Simulation::start(sc.start, model, q, params, sc.solver.internal_step)
     }
 
     /// The run's state.

@@ -12,8 +12,10 @@ OUT/report_numbers.md gets every table of docs/paper_cases.md, OUT/*.png its fig
 import json
 import os
 import pathlib
+import subprocess
+import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import ThreadPoolExecutor, as_completed
 
 import fmpy
 import matplotlib
@@ -120,14 +122,19 @@ def run_matrix(args, out):
         todo = [r for r in todo if key(*r[:3]) in args.only]
     print(f"{len(todo)} runs to do ({sum(r[3] for r in todo):g} simulated s), {args.workers} at a time")
     fmu = str(pathlib.Path(args.fmu).resolve())
-    with ProcessPoolExecutor(max_workers=args.workers) as pool:
-        jobs = {pool.submit(run_one, fmu, out, *r): r for r in todo}
+
+    def isolated(r):
+        # Each run in its own process: a failed run never takes the others with it.
+        cmd = [sys.executable, __file__, fmu, str(out), r[0], r[1], str(r[2]), str(r[3])]
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        return done.returncode, (done.stdout + done.stderr).strip().splitlines()[-3:]
+
+    with ThreadPoolExecutor(max_workers=args.workers) as pool:
+        jobs = {pool.submit(isolated, r): r for r in todo}
         for job in as_completed(jobs):
-            try:
-                k, wall = job.result()
-                print(f"  {k}: {wall:.0f} s wall", flush=True)
-            except Exception as e:  # a failed run is reported, the others go on
-                print(f"  {key(*jobs[job][:3])}: FAILED {e}", flush=True)
+            code, tail = job.result()
+            status = "done" if code == 0 else f"FAILED (exit {code})"
+            print(f"  {key(*jobs[job][:3])}: {status}: {' / '.join(tail)}", flush=True)
 
 
 def spectrum(t, x):
@@ -488,3 +495,11 @@ def main(args):
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     run_matrix(args, out)
     report(out, args)
+
+
+if __name__ == "__main__":
+    # One run: paper_study.py FMU OUT CASE OPTION REALIZATION HORIZON
+    fmu_path, out_dir, case_name, option_name, k_text, horizon_text = sys.argv[1:7]
+    run_key, seconds = run_one(fmu_path, pathlib.Path(out_dir), case_name, option_name,
+                               int(k_text), float(horizon_text))
+    print(f"{run_key}: {seconds:.0f} s wall")

@@ -11,7 +11,7 @@ use crate::feed::Autodriller;
 use crate::imbalance::Imbalance;
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepEnd, StepError, Tangent};
 use crate::string::{DrillString, FIRST_FREE, Material, SectionSpec};
-use crate::well::{Hole, HoleSection, Shape, Station, Vec3, WellPath};
+use crate::well::{EllipseSearch, Hole, HoleSection, Shape, Station, Vec3, WellPath};
 
 /// Standard gravity (m/s²).
 pub const GRAVITY: f64 = 9.80665;
@@ -841,7 +841,16 @@ impl Simulation {
                 let v = model.steady_velocity();
                 model.freeze_damping(&q);
                 model.steady_bit_load = true;
+                // The paper's ellipse search jumps between walls, which Newton cannot follow
+                // through the load steps: the equilibrium is found with the nearest wall, the
+                // run goes on with the search asked for.
+                let search = model.contact.as_mut().map(|c| {
+                    std::mem::replace(&mut c.params.ellipse_search, EllipseSearch::Nearest)
+                });
                 let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
+                if let (Some(c), Some(search)) = (model.contact.as_mut(), search) {
+                    c.params.ellipse_search = search;
+                }
                 model.steady_bit_load = false;
                 statics.map_err(|e| e.to_string())?;
                 v

@@ -393,3 +393,18 @@ fn hunt_crossley_force_rises_from_zero_at_first_touch() {
     }
     assert!(force(&params, 1e-12) < 1e-6);
 }
+
+#[test]
+fn paper_search_runs_from_the_nearest_walls_equilibrium() {
+    let mut sc = case2(0.0);
+    sc.contact.ellipse_search = EllipseSearch::Paper;
+    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    let search = |sim: &Simulation| sim.model.contact.as_ref().unwrap().params.ellipse_search;
+    assert_eq!(search(&sim), EllipseSearch::Paper);
+    sim.step(0.05).unwrap();
+    // The same start as the nearest search's: the statics are the same problem.
+    let mut nearest = Simulation::from_scenario(&case2(0.0), &Inputs::default()).unwrap();
+    assert_eq!(sim.model.start_md, nearest.model.start_md);
+    nearest.step(0.05).unwrap();
+    assert_eq!(search(&nearest), EllipseSearch::Nearest);
+}

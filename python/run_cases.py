@@ -8,7 +8,7 @@ With --matrix: the study of docs/paper_cases.md instead (paper_study.py): Cases 
 default bit law, each option of the experiment matrix on Cases I and II, three realizations of
 the default and of the best option, every number of the page's tables and its figures:
 
-python python/run_cases.py --matrix --horizon 200 --matrix-horizon 100 --workers 2 --out out/paper_study
+python python/run_cases.py --matrix --horizon 200 --workers 2 --out out/paper_study
 """
 
 import argparse
@@ -141,13 +141,16 @@ def main():
     ap.add_argument("--matrix", action="store_true",
                     help="the study of docs/paper_cases.md (options x cases x realizations)")
     ap.add_argument("--workers", type=int, default=1, help="--matrix: runs in parallel")
-    ap.add_argument("--matrix-horizon", type=float, default=100.0,
-                    help="--matrix: horizon of the options and the further realizations (s)")
+    ap.add_argument("--matrix-horizon", type=float, default=None,
+                    help="--matrix: horizon of the options and the further realizations (s; "
+                         "default: --horizon)")
     ap.add_argument("--only", nargs="*", default=None,
                     help="--matrix: run only these run keys (CASE_OPTION_rK), then report on all found")
     args = ap.parse_args()
     if args.matrix:
         import paper_study
+        if args.matrix_horizon is None:
+            args.matrix_horizon = args.horizon
         paper_study.main(args)
         return
     out = pathlib.Path(args.out)

@@ -37,6 +37,7 @@ STIFF_K = 1e9
 STIFF_HC = 3.0 * STIFF_K * (1.0 - 0.5 ** 2) / (4.0 * 0.1)
 IMBALANCE_M = 1e-3  # eccentricity of every drill collar (m)
 GAUGE_M = 2.0  # gauge section above the bit (m)
+DEVIATION_WINDOW = (120.0, 130.0)  # s: the bit's offset from the path compared between cases
 
 
 def with_imbalance(sc):
@@ -68,18 +69,20 @@ def key(case, option, realization):
     return f"{case}_{option}_r{realization}"
 
 
-def plan(horizon, matrix_horizon):
+def plan(horizon, matrix_horizon, realization_horizon, best=None):
     """The runs, (case, option, realization, horizon), in the order they are worth having: the
-    three cases over the full horizon, each option on Cases I and II and the default's further
-    realizations over the matrix's horizon."""
+    three cases over the full horizon, each option on Cases I and II over the matrix's horizon
+    (the stiff contact, the slowest, last), the default's further realizations over theirs."""
     runs = [(c, "default", 0, horizon) for c in CASE_FILES]
-    for option in OPTIONS:
-        if option == "default":
-            continue
+    for option in ["paper_search", "rest", "gauge", "imbalance"]:
         # The paper's search changes nothing in a circle: Case I is the default's.
         cases = ["II"] if option == "paper_search" else ["I", "II"]
         runs += [(c, option, 0, matrix_horizon) for c in cases]
-    runs += [(c, "default", k, matrix_horizon) for k in (1, 2) for c in ("I", "II")]
+    runs += [(c, "default", k, realization_horizon) for k in (1, 2) for c in ("I", "II")]
+    if best not in (None, "default"):
+        cases = ["II"] if best == "paper_search" else ["I", "II"]
+        runs += [(c, best, k, realization_horizon) for k in (1, 2) for c in cases]
+    runs += [(c, "stiff", 0, matrix_horizon) for c in ("II", "I")]
     return runs
 
 
@@ -106,8 +109,23 @@ def run_one(fmu, out, case, option, realization, horizon):
     for i, d in enumerate(DEPTHS, 1):
         start[f"sensor_depth_{i}"] = d
     t0 = time.time()
-    r = fmpy.simulate_fmu(fmu, stop_time=horizon, output_interval=REALIZATIONS[realization],
-                          start_values=start, output=OUTPUTS)
+    last = {}
+
+    def keep_recorder(t, recorder):
+        last["recorder"] = recorder
+        return True
+
+    try:
+        r = fmpy.simulate_fmu(fmu, stop_time=horizon, output_interval=REALIZATIONS[realization],
+                              start_values=start, output=OUTPUTS, step_finished=keep_recorder)
+    except Exception:
+        # A run the FMU ends with an error: what it did until then, marked failed.
+        if "recorder" in last:
+            r = last["recorder"].result()
+            np.savez_compressed(runs / f"{k}_failed.npz", wall=time.time() - t0, horizon=horizon,
+                                **{n: r[n] for n in r.dtype.names})
+            print(f"{k}: failed at t = {r['time'][-1]:.3f} s")
+        raise
     wall = time.time() - t0
     np.savez_compressed(runs / f"{k}.npz", wall=wall, horizon=horizon,
                         **{n: r[n] for n in r.dtype.names})
@@ -117,7 +135,8 @@ def run_one(fmu, out, case, option, realization, horizon):
 def run_matrix(args, out):
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
-    todo = [r for r in plan(args.horizon, args.matrix_horizon) if not cached(out, *r)]
+    todo = [r for r in plan(args.horizon, args.matrix_horizon, args.realization_horizon, args.best)
+            if not cached(out, *r)]
     if args.only is not None:
         todo = [r for r in todo if key(*r[:3]) in args.only]
     print(f"{len(todo)} runs to do ({sum(r[3] for r in todo):g} simulated s), {args.workers} at a time")
@@ -215,8 +234,14 @@ def metrics(out, case, option, realization, horizon):
     d = p - p[0]
     lateral = d - np.outer(d @ tan, tan)
     late = t >= t[-1] - 10.0
-    m["dev"] = 1e3 * lateral[late].mean(axis=0)
-    m["dev_n"], m["dev_e"] = m["dev"][0], m["dev"][1]
+    m["dev_end"] = 1e3 * lateral[late].mean(axis=0)
+    m["dev_n"], m["dev_e"] = m["dev_end"][0], m["dev_end"][1]
+    # The same over 120-130 s: after about 134 s (470 mm drilled) the bit element's contact points
+    # are all below the scenario's last hole section, where there is no wall unless a gauge
+    # section continues it (docs/paper_cases.md); the findings compare this window.
+    window = (t >= DEVIATION_WINDOW[0]) & (t <= DEVIATION_WINDOW[1])
+    m["dev"] = 1e3 * lateral[window].mean(axis=0) if window.any() else m["dev_end"]
+    m["dev_w_n"], m["dev_w_e"] = m["dev"][0], m["dev"][1]
     m["excursion"] = 1e3 * float(np.max(np.linalg.norm(lateral, axis=1)))
     gap = (r["hole_depth"] - r["bit_depth"]) * 1e3
     m["gap_start"], m["gap_end"] = float(gap[t <= 1.0].mean()), float(gap[t >= t[-1] - 1.0].mean())
@@ -295,6 +320,51 @@ FINDINGS = ["x3 axial peak", "lower contact force below 5900 m", "1.6 mm extra l
             "0.110 Hz spin peak only in the circle"]
 
 
+def summary(lines, get, best, torsion):
+    """The page's lead table: paper | ours (default) | ours (best option) | robust?"""
+    n = len(REALIZATIONS)
+
+    def cell(option, fn, fmt="{:.3g}"):
+        return spread([fn(get("I", option, k), get("II", option, k))
+                       if get("I", option, k) and get("II", option, k) else None for k in range(n)], fmt)
+
+    def robust(option, name):
+        pairs = [findings(get("I", option, k), get("II", option, k)) for k in range(n)]
+        done = [p[name] for p in pairs if p is not None]
+        if not done:
+            return "–"
+        word = "yes" if all(done) else ("no" if not any(done) else "mixed")
+        return f"{word} ({sum(done)}/{len(done)} realizations)"
+
+    extra = lambda a, b: float(np.linalg.norm(b["dev"] - a["dev"]))  # noqa: E731
+    rows = [
+        ("bit axial velocity, spectral peak, Case I (mm/s)", "4", lambda a, b: a["axial_peak"], None),
+        ("the same, Case II (mm/s)", "12", lambda a, b: b["axial_peak"], None),
+        ("ratio II/I", "3", lambda a, b: b["axial_peak"] / a["axial_peak"], "x3 axial peak"),
+        ("largest contact force below 5900 m, I / II (kN); ellipse lower?", "lower in II",
+         lambda a, b: b["force_max"] - a["force_max"], "lower contact force below 5900 m"),
+        ("extra lateral deviation of the bit, II − I, at 120–130 s (mm)", "1.6", extra,
+         "1.6 mm extra lateral deviation"),
+        ("bit speed amplitude near 0.110 Hz, I (rpm)", "peak, I only",
+         lambda a, b: a["spin_011"], "0.110 Hz spin peak only in the circle"),
+        ("  the same, II (rpm)", "none", lambda a, b: b["spin_011"], None),
+        ("  its frequency, I (Hz)", "0.110", lambda a, b: a["spin_011_f"], None),
+        ("bit advance, I (mm)", "≈ 700", lambda a, b: a["advance"], None),
+    ]
+    best_name = OPTIONS[best][0] if best in OPTIONS else "–"
+    lines += ["## Summary", "",
+              f"First torsional mode of the string (transfer matrices, top fixed, bit free): {torsion[0]:.4f} Hz.",
+              "Cells: r0 [min–max over the realizations]; the contact row gives II − I (negative: lower "
+              "in the ellipse).", "",
+              f"| quantity | paper | ours (default) | ours ({best_name}) | robust? (default; {best_name}) |",
+              "|---|---|---|---|---|"]
+    for label, paper, fn, name in rows:
+        rob = "" if name is None else f"{robust('default', name)}; {robust(best, name) if best else '–'}"
+        lines.append(f"| {label} | {paper} | {cell('default', fn)} | "
+                     f"{cell(best, fn) if best else '–'} | {rob} |")
+    lines.append("")
+
+
 def report(out, args):
     def collect(horizon):
         have = {}
@@ -312,10 +382,13 @@ def report(out, args):
         return get
 
     full, get = collect(args.horizon), collect(args.matrix_horizon)
+    # The realizations' comparison over their horizon, r0 cut there too.
+    spread_get = collect(args.realization_horizon)
     torsion, axial = torsional_and_axial_modes()
     lines = ["# The paper's findings under the default bit law (generated by run_cases.py --matrix)", "",
-             f"The three cases over {args.horizon:g} s (r0), the matrix and the realizations over the first "
-             f"{args.matrix_horizon:g} s; spectra and amplitudes after the first {SKIP:g} s; "
+             f"The three cases over {args.horizon:g} s (r0), the matrix over the first "
+             f"{args.matrix_horizon:g} s, the realizations (the summary's ranges and the robustness) over the "
+             f"first {args.realization_horizon:g} s; spectra and amplitudes after the first {SKIP:g} s; "
              f"realizations r0, r1, r2: communication steps {', '.join(f'{x * 1e3:g}' for x in REALIZATIONS)} ms. "
              "Contact maxima along the string (profile) are over each run's whole length; "
              "'largest contact force' in the matrix is the output max_contact_force's maximum over the horizon.",
@@ -350,6 +423,8 @@ def report(out, args):
         ("bit advance (mm)", lambda m: m["advance"], "{:.3g}"),
         ("bit off the planned path at the end, north (mm)", lambda m: m["dev_n"], "{:.3g}"),
         ("  east (mm)", lambda m: m["dev_e"], "{:.3g}"),
+        ("bit off the planned path at 120–130 s, north (mm)", lambda m: m["dev_w_n"], "{:.3g}"),
+        ("  east (mm)", lambda m: m["dev_w_e"], "{:.3g}"),
         ("bit's largest lateral excursion (mm)", lambda m: m["excursion"], "{:.3g}"),
         ("hole depth − bit depth, first / last second (mm)",
          lambda m: m["gap_end"] - m["gap_start"], "{:+.3g}"),
@@ -360,8 +435,8 @@ def report(out, args):
         ("largest penetration (mm)", lambda m: m["pen_max"], "{:.3g}")]
     table(f"The three cases over {args.horizon:g} s, default (r0)", rows,
           [(f"Case {c}", [full(c, "default", 0)]) for c in CASE_FILES])
-    table(f"The default over {args.matrix_horizon:g} s: r0 [min–max over r0, r1, r2]", rows_matrix,
-          [(f"Case {c}", realizations(c, "default")) for c in CASE_FILES])
+    table(f"The default over {args.realization_horizon:g} s: r0 [min–max over r0, r1, r2]", rows_matrix,
+          [(f"Case {c}", realizations(c, "default", spread_get)) for c in CASE_FILES])
     lat_rows = []
     for i, d in enumerate(DEPTHS, 1):
         lat_rows += [(f"{d:.0f} m: largest lateral speed (mm/s)", lambda m, i=i: m[f"lat_max_{i}"], "{:.3g}"),
@@ -371,10 +446,11 @@ def report(out, args):
     table(f"Lateral velocities at the paper's depths over {args.horizon:g} s, default (r0)", lat_rows,
           [(f"Case {c}", [full(c, "default", 0)]) for c in CASE_FILES])
 
+    summary(lines, spread_get, args.best, torsion)
     # The matrix: Case II over Case I per option.
     lines += [f"## The experiment matrix over {args.matrix_horizon:g} s: Case I / Case II per option (r0)", "",
               "| option | axial peak I / II (mm/s) | II/I | largest contact force I / II (kN) | "
-              "extra lateral deviation II − I (mm) | 0.09–0.13 Hz spin amplitude I / II (rpm) | "
+              "extra lateral deviation II − I at 120–130 s (mm) | 0.09–0.13 Hz spin amplitude I / II (rpm) | "
               "stuck I / II | findings reproduced |", "|---|---|---|---|---|---|---|---|"]
     for option, (what, _, _) in OPTIONS.items():
         mi, mii = get("I", option), get("II", option)
@@ -391,18 +467,19 @@ def report(out, args):
             f"{100 * mi['stuck']:.2g} % / {100 * mii['stuck']:.2g} % | {yes} |")
     lines.append("")
     # Robustness of the findings over the realizations of the default.
-    lines += ["## The findings over the realizations (default)", "",
+    lines += [f"## The findings over the realizations (default, {args.realization_horizon:g} s)", "",
               "| finding | " + " | ".join(f"r{k}" for k in range(len(REALIZATIONS))) + " | robust |",
               "|---|" + "---|" * (len(REALIZATIONS) + 1)]
-    pairs = [findings(get("I", "default", k), get("II", "default", k)) for k in range(len(REALIZATIONS))]
+    pairs = [findings(spread_get("I", "default", k), spread_get("II", "default", k))
+             for k in range(len(REALIZATIONS))]
     for name in FINDINGS:
         cells = ["–" if p is None else ("yes" if p[name] else "no") for p in pairs]
         done = [p for p in pairs if p is not None]
         robust = "yes" if len(done) >= 3 and all(p[name] for p in done) else (
             "no" if done else "–")
         lines.append(f"| {name} | " + " | ".join(cells) + f" | {robust} |")
-    ratios = [get("II", "default", k)["axial_peak"] / get("I", "default", k)["axial_peak"]
-              for k in range(len(REALIZATIONS)) if get("I", "default", k) and get("II", "default", k)]
+    ratios = [spread_get("II", "default", k)["axial_peak"] / spread_get("I", "default", k)["axial_peak"]
+              for k in range(len(REALIZATIONS)) if spread_get("I", "default", k) and spread_get("II", "default", k)]
     lines += ["", f"Axial spectral peak II/I over the realizations: {', '.join(f'{x:.2f}' for x in ratios)}.", ""]
     table(f"Each option over {args.matrix_horizon:g} s (r0)", rows_matrix,
           [(f"{c} {o}", [get(c, o)]) for o in OPTIONS if o != "default" for c in ("I", "II")

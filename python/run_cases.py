@@ -8,7 +8,8 @@ With --matrix: the study of docs/paper_cases.md instead (paper_study.py): Cases 
 default bit law, each option of the experiment matrix on Cases I and II, three realizations of
 the default and of the best option, every number of the page's tables and its figures:
 
-python python/run_cases.py --matrix --horizon 200 --workers 2 --out out/paper_study
+python python/run_cases.py --matrix --horizon 200 --realization-horizon 100 --workers 2 \
+    --out out/paper_study
 """
 
 import argparse
@@ -144,6 +145,11 @@ def main():
     ap.add_argument("--matrix-horizon", type=float, default=None,
                     help="--matrix: horizon of the options and the further realizations (s; "
                          "default: --horizon)")
+    ap.add_argument("--realization-horizon", type=float, default=None,
+                    help="--matrix: horizon of the further realizations (s; default: --matrix-horizon)")
+    ap.add_argument("--best", default=None,
+                    help="--matrix: the option that reproduces most of the paper's findings: run its "
+                         "further realizations and put it beside the default in the summary")
     ap.add_argument("--only", nargs="*", default=None,
                     help="--matrix: run only these run keys (CASE_OPTION_rK), then report on all found")
     args = ap.parse_args()
@@ -151,6 +157,8 @@ def main():
         import paper_study
         if args.matrix_horizon is None:
             args.matrix_horizon = args.horizon
+        if args.realization_horizon is None:
+            args.realization_horizon = args.matrix_horizon
         paper_study.main(args)
         return
     out = pathlib.Path(args.out)

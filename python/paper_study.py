@@ -320,21 +320,26 @@ FINDINGS = ["x3 axial peak", "lower contact force below 5900 m", "1.6 mm extra l
             "0.110 Hz spin peak only in the circle"]
 
 
-def summary(lines, get, best, torsion):
+def summary(lines, full, get, best, torsion, horizons):
     """The page's lead table: paper | ours (default) | ours (best option) | robust?"""
     n = len(REALIZATIONS)
 
     def cell(option, fn, fmt="{:.3g}"):
-        return spread([fn(get("I", option, k), get("II", option, k))
-                       if get("I", option, k) and get("II", option, k) else None for k in range(n)], fmt)
+        pair = lambda g, k: (g("I", option, k), g("II", option, k))  # noqa: E731
+        first = pair(full, 0)
+        whole = fn(*first) if all(first) else None
+        cut = spread([fn(*pair(get, k)) if all(pair(get, k)) else None for k in range(n)], fmt)
+        return f"{'–' if whole is None else fmt.format(whole)} ({horizons[1]:g} s: {cut})"
 
     def robust(option, name):
         pairs = [findings(get("I", option, k), get("II", option, k)) for k in range(n)]
         done = [p[name] for p in pairs if p is not None]
         if not done:
             return "–"
-        word = "yes" if all(done) else ("no" if not any(done) else "mixed")
-        return f"{word} ({sum(done)}/{len(done)} realizations)"
+        if len(done) < n:
+            return f"holds in {sum(done)} of the {len(done)} realizations run (of {n})"
+        word = "robust: holds" if all(done) else ("robust: fails" if not any(done) else "not robust")
+        return f"{word} ({sum(done)}/{n})"
 
     extra = lambda a, b: float(np.linalg.norm(b["dev"] - a["dev"]))  # noqa: E731
     rows = [
@@ -343,7 +348,8 @@ def summary(lines, get, best, torsion):
         ("ratio II/I", "3", lambda a, b: b["axial_peak"] / a["axial_peak"], "x3 axial peak"),
         ("largest contact force below 5900 m, I / II (kN); ellipse lower?", "lower in II",
          lambda a, b: b["force_max"] - a["force_max"], "lower contact force below 5900 m"),
-        ("extra lateral deviation of the bit, II − I, at 120–130 s (mm)", "1.6", extra,
+        ("extra lateral deviation of the bit, II − I (mm; 120–130 s, of a run shorter than 130 s its last 10 s)",
+         "1.6", extra,
          "1.6 mm extra lateral deviation"),
         ("bit speed amplitude near 0.110 Hz, I (rpm)", "peak, I only",
          lambda a, b: a["spin_011"], "0.110 Hz spin peak only in the circle"),
@@ -354,8 +360,8 @@ def summary(lines, get, best, torsion):
     best_name = OPTIONS[best][0] if best in OPTIONS else "–"
     lines += ["## Summary", "",
               f"First torsional mode of the string (transfer matrices, top fixed, bit free): {torsion[0]:.4f} Hz.",
-              "Cells: r0 [min–max over the realizations]; the contact row gives II − I (negative: lower "
-              "in the ellipse).", "",
+              f"Cells: r0 over {horizons[0]:g} s (over the first {horizons[1]:g} s: r0 [min–max over the "
+              "realizations r0–r2]); the contact row gives II − I (negative: lower in the ellipse).", "",
               f"| quantity | paper | ours (default) | ours ({best_name}) | robust? (default; {best_name}) |",
               "|---|---|---|---|---|"]
     for label, paper, fn, name in rows:
@@ -446,7 +452,7 @@ def report(out, args):
     table(f"Lateral velocities at the paper's depths over {args.horizon:g} s, default (r0)", lat_rows,
           [(f"Case {c}", [full(c, "default", 0)]) for c in CASE_FILES])
 
-    summary(lines, spread_get, args.best, torsion)
+    summary(lines, full, spread_get, args.best, torsion, (args.horizon, args.realization_horizon))
     # The matrix: Case II over Case I per option.
     lines += [f"## The experiment matrix over {args.matrix_horizon:g} s: Case I / Case II per option (r0)", "",
               "| option | axial peak I / II (mm/s) | II/I | largest contact force I / II (kN) | "
@@ -468,15 +474,16 @@ def report(out, args):
     lines.append("")
     # Robustness of the findings over the realizations of the default.
     lines += [f"## The findings over the realizations (default, {args.realization_horizon:g} s)", "",
-              "| finding | " + " | ".join(f"r{k}" for k in range(len(REALIZATIONS))) + " | robust |",
+              "| finding holds | " + " | ".join(f"r{k}" for k in range(len(REALIZATIONS)))
+              + " | robust (the same in all) |",
               "|---|" + "---|" * (len(REALIZATIONS) + 1)]
     pairs = [findings(spread_get("I", "default", k), spread_get("II", "default", k))
              for k in range(len(REALIZATIONS))]
     for name in FINDINGS:
         cells = ["–" if p is None else ("yes" if p[name] else "no") for p in pairs]
         done = [p for p in pairs if p is not None]
-        robust = "yes" if len(done) >= 3 and all(p[name] for p in done) else (
-            "no" if done else "–")
+        robust = ("–" if not done else f"{len(done)} of {len(REALIZATIONS)} run" if len(done) < len(REALIZATIONS)
+                  else "yes" if len({p[name] for p in done}) == 1 else "no")
         lines.append(f"| {name} | " + " | ".join(cells) + f" | {robust} |")
     ratios = [spread_get("II", "default", k)["axial_peak"] / spread_get("I", "default", k)["axial_peak"]
               for k in range(len(REALIZATIONS)) if spread_get("I", "default", k) and spread_get("II", "default", k)]

@@ -16,6 +16,7 @@ pub mod constants;
 pub mod contact;
 pub mod drilling;
 pub mod feed;
+pub mod imbalance;
 pub mod indicators;
 pub mod lanes;
 pub mod packed_floats;

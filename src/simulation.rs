@@ -4,13 +4,14 @@
 
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, MaterialPoint, NODE_DOFS};
 use crate::bit::{BitLaw, BitLoad, BitState, DetournayBit, FormationBit, PaperBit};
-use crate::config::{BitLawKind, Scenario, StringEntry};
+use crate::config::{BitLawKind, Scenario, StartKind};
 use crate::contact::{ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
 use crate::feed::Autodriller;
+use crate::imbalance::Imbalance;
 use crate::solver::{self, Dynamics, Hht, HhtParams, SparsePattern, StepEnd, StepError, Tangent};
 use crate::string::{DrillString, FIRST_FREE, Material, SectionSpec};
-use crate::well::{Hole, HoleSection, Shape, Station, Vec3, WellPath};
+use crate::well::{EllipseSearch, Hole, HoleSection, Shape, Station, Vec3, WellPath};
 
 /// Standard gravity (m/s²).
 pub const GRAVITY: f64 = 9.80665;
@@ -63,11 +64,14 @@ pub struct Model {
     pub contact: Option<WallContact>,
     /// The bit on bottom, the hole it cuts and the feed, if drilling.
     pub drilling: Option<Drilling>,
+    /// Eccentric mass centres along the string, if any section has one.
+    pub imbalance: Option<Imbalance>,
     /// The WOB setpoint (N): the autodriller's, and the prescribed law's W0.
     pub wob_setpoint: f64,
     /// The block velocity input (m/s): the feed unless the autodriller feeds.
     block_velocity: f64,
-    /// Statics balances the start's steady bit load, a constant force.
+    /// Statics balances the revolution-averaged loads: the start's steady bit load, a constant
+    /// force, and no imbalance (its rotating load averages to zero).
     steady_bit_load: bool,
     /// Bit rotation angle at the start: the bit law sees the rotation since the start.
     pub bit_angle0: f64,
@@ -103,6 +107,7 @@ impl Model {
             nodal_moments: Vec::new(),
             contact: None,
             drilling: None,
+            imbalance: None,
             wob_setpoint: 0.0,
             block_velocity: 0.0,
             steady_bit_load: false,
@@ -286,18 +291,16 @@ impl Model {
     }
 }
 
-/// The hole below the scenario's deepest section is the one the bit cuts (docs/drilling.md, "The
-/// hole the bit cuts"): circular at the bit's diameter, down to wherever the bit drills.
-fn cut_hole(sections: &[HoleSection], string: &[StringEntry]) -> HoleSection {
-    let top = sections
-        .iter()
-        .map(|s| s.bottom)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let bit = string.last().map_or(0.0, |s| s.od);
-    HoleSection {
-        top,
-        bottom: f64::INFINITY,
-        shape: Shape::Circle { radius: bit / 2.0 },
+/// Where the hole the bit cuts begins (docs/drilling.md, "The hole the bit cuts"): below the
+/// scenario's deepest section, or `gauge_length` above the bit for a gauge section.
+fn cut_hole_top(hole: &Hole, sc: &Scenario) -> f64 {
+    if sc.gauge_length > 0.0 {
+        sc.bit_depth - sc.gauge_length
+    } else {
+        hole.sections()
+            .iter()
+            .map(|s| s.bottom)
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 }
 
@@ -352,6 +355,12 @@ impl Model {
             }
             s.scatter(e, &fi, inertia);
             s.scatter(e, &fe, forces);
+        }
+        if let Some(imbalance) = self.imbalance.as_ref().filter(|_| !self.steady_bit_load) {
+            let jac = tangent
+                .as_mut()
+                .map(|t| (&mut *t.values, [t.c_acc, t.c_vel, t.c_pos]));
+            imbalance.add_inertia(&self.string, (q, v, a), inertia, jac);
         }
         for &(node, moment) in &self.nodal_moments {
             add_moment(
@@ -639,25 +648,26 @@ impl Model {
             sc.mesh.max_element_length,
         )?;
         let q = string.reference_coordinates(&path);
-        let mut sections: Vec<HoleSection> = sc
-            .hole
-            .iter()
-            .map(|h| HoleSection {
-                top: h.top,
-                bottom: h.bottom,
-                shape: match (h.diameter, h.major, h.minor) {
-                    (Some(d), _, _) => Shape::Circle { radius: d / 2.0 },
-                    (_, Some(a), Some(b)) => Shape::Ellipse {
-                        a: a / 2.0,
-                        b: b / 2.0,
-                        orientation: h.orientation_deg.unwrap_or(0.0).to_radians(),
+        let hole = Hole::new(
+            sc.hole
+                .iter()
+                .map(|h| HoleSection {
+                    top: h.top,
+                    bottom: h.bottom,
+                    shape: match (h.diameter, h.major, h.minor) {
+                        (Some(d), _, _) => Shape::Circle { radius: d / 2.0 },
+                        (_, Some(a), Some(b)) => Shape::Ellipse {
+                            a: a / 2.0,
+                            b: b / 2.0,
+                            orientation: h.orientation_deg.unwrap_or(0.0).to_radians(),
+                        },
+                        _ => unreachable!("validated: a hole section is a circle or an ellipse"),
                     },
-                    _ => unreachable!("validated: a hole section is a circle or an ellipse"),
-                },
-            })
-            .collect();
-        sections.push(cut_hole(&sections, &sc.string));
-        let hole = Hole::new(sections)?;
+                })
+                .collect(),
+        )?;
+        let cut_top = cut_hole_top(&hole, sc);
+        let hole = hole.with_gauge(cut_top, sc.string.last().map_or(0.0, |s| s.od) / 2.0)?;
         let params = StringParams {
             gravity: GRAVITY,
             mud_density: sc.mud.density,
@@ -668,9 +678,11 @@ impl Model {
             stiffness: sc.contact.stiffness,
             exponent: sc.contact.exponent,
             damping: sc.contact.damping,
+            hc_damping: sc.contact.hc_damping,
             friction: sc.friction.coefficient,
             slip_velocity: sc.friction.slip_velocity,
             points_per_element: sc.contact.points_per_element,
+            ellipse_search: sc.contact.ellipse_search,
         };
         let b = &sc.bit;
         let paper = PaperBit {
@@ -681,6 +693,7 @@ impl Model {
             alpha2: b.alpha2,
         };
         let mut model = Model::new(string, &path, params).with_contact(hole, contact);
+        model.imbalance = Imbalance::new(&model.string, &path, |i| sc.string[i].eccentricity);
         let law: Box<dyn BitLaw> = match b.law {
             BitLawKind::Prescribed => Box::new(paper),
             BitLawKind::Formation => Box::new(FormationBit {
@@ -878,23 +891,59 @@ impl Simulation {
     /// gravity, wall contact and the bit's steady load, from the configuration q; damping is
     /// frozen there, and the cut and the feed start as if drilling had gone on forever.
     pub fn steady(
+        model: Model,
+        q: Vec<f64>,
+        params: HhtParams,
+        internal_step: f64,
+    ) -> Result<Self, String> {
+        Simulation::start(StartKind::Steady, model, q, params, internal_step)
+    }
+
+    /// Starts as `how` says: [`Simulation::steady`], or released at rest (docs/physics.md, "The
+    /// start at rest"): the string on the well's centre line, stretched by the soft-string
+    /// tension of steady drilling so that the bit rests on bottom with the steady WOB, untwisted,
+    /// every velocity zero; from t = 0 the top drive turns at its speed and the feed runs at the
+    /// steady ROP; damping is frozen at the start.
+    pub fn start(
+        how: StartKind,
         mut model: Model,
         mut q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
     ) -> Result<Self, String> {
         model.steady_drilling()?;
-        let v = model.steady_velocity();
+        let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
         model.soft_string_guess(&mut q);
-        model.freeze_damping(&q);
-        model.steady_bit_load = true;
-        let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
-        model.steady_bit_load = false;
-        statics.map_err(|e| e.to_string())?;
+        let v = match how {
+            StartKind::Steady => {
+                let v = model.steady_velocity();
+                model.freeze_damping(&q);
+                model.steady_bit_load = true;
+                // The paper's ellipse search jumps between walls, which Newton cannot follow
+                // through the load steps: the equilibrium is found with the nearest wall, the
+                // run goes on with the search asked for.
+                let search = model.contact.as_mut().map(|c| {
+                    std::mem::replace(&mut c.params.ellipse_search, EllipseSearch::Nearest)
+                });
+                let statics = solver::solve_statics(&mut model, 0.0, &mut q, &v, 1.0);
+                if let (Some(c), Some(search)) = (model.contact.as_mut(), search) {
+                    c.params.ellipse_search = search;
+                }
+                model.steady_bit_load = false;
+                statics.map_err(|e| e.to_string())?;
+                v
+            }
+            StartKind::Rest => {
+                for (theta, &t0) in q.iter_mut().skip(3).step_by(NODE_DOFS).zip(&untwisted) {
+                    *theta = t0;
+                }
+                vec![0.0; model.dofs()]
+            }
+        };
         Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
     }
 
-    /// A scenario's run, started in steady drilling at the given inputs.
+    /// A scenario's run at the given inputs, started as the scenario's `start` says.
     pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, String> {
         let (mut model, q) = Model::from_scenario(sc)?;
         model.set_inputs(inputs);
@@ -903,7 +952,7 @@ impl Simulation {
             step_tolerance: sc.solver.step_tolerance,
             ..HhtParams::with_alpha(sc.solver.hht_alpha)
         };
-        Simulation::steady(model, q, params, sc.solver.internal_step)
+        Simulation::start(sc.start, model, q, params, sc.solver.internal_step)
     }
 
     /// The run's state.

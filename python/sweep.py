@@ -19,7 +19,8 @@ the means of rop, surface_torque and weight_on_bit and the maximum of max_contac
 the samples in the last half of the horizon (t > horizon/2), and error: empty, or why the point
 failed (the exception and the FMU's logged errors). A failed point never stops the sweep.
 
-Writes DIR/sweep.csv; DIR/ssi_map.png when two of the axes are wob_setpoint and top_drive_speed
+Writes DIR/sweep.csv (DIR/points_done.csv gets each point as it finishes, so an interrupted sweep
+keeps what it had); DIR/ssi_map.png when two of the axes are wob_setpoint and top_drive_speed
 (one panel per value of any further axes); DIR/sweep_NAME.png when there is one axis.
 """
 
@@ -315,6 +316,10 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
                    for i, r in enumerate(runs)}
         bar = tqdm(total=len(runs), unit="point", disable=not progress, file=sys.stderr)
         cpu = 0.0
+        # Each point as it finishes, so an interrupted sweep keeps the points it had.
+        done_file = open(out / "points_done.csv", "w", newline="")
+        done = csv.writer(done_file)
+        done.writerow([n for n, _ in axes] + COLUMNS)
         for fut in as_completed(futures):
             i = futures[fut]
             try:
@@ -324,8 +329,11 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
                 row["error"] = f"{type(e).__name__}: {e}".replace("\n", " ")
             cpu += row.pop("cpu_s", 0.0)
             rows[i] = dict(points[i], **row)
+            done.writerow(csv_row([n for n, _ in axes], rows[i]))
+            done_file.flush()
             bar.update(1)
         bar.close()
+        done_file.close()
         wall = time.time() - t0
         if progress:
             print(f"{len(rows)} points, {sum(1 for r in rows if r['error'])} failed; "
@@ -348,7 +356,11 @@ def write_csv(path, names, rows):
         w = csv.writer(f)
         w.writerow(names + COLUMNS)
         for r in rows:
-            w.writerow([format_value(r[k]) for k in names + COLUMNS])
+            w.writerow(csv_row(names, r))
+
+
+def csv_row(names, row):
+    return [format_value(row[k]) for k in names + COLUMNS]
 
 
 # --- plots ----------------------------------------------------------------------------------

@@ -82,6 +82,10 @@ def test_csv_columns_and_the_map_show_the_csv(result):
         i = [80e3, 120e3].index(float(c["wob_setpoint"]))
         j = [6.0, 9.0].index(float(c["top_drive_speed"]))
         assert z[i, j] == float(c["stick_slip_index"])
+    # The points as they finished: the same rows, in the order the workers returned them.
+    done = read_csv(out / "points_done.csv")
+    key = lambda r: (r["wob_setpoint"], r["top_drive_speed"])  # noqa: E731
+    assert sorted(done, key=key) == sorted(read_csv(out / "sweep.csv"), key=key)
 
 
 def test_failed_point_is_recorded_and_the_others_complete(fmu_path, tmp_path):

@@ -218,6 +218,15 @@ def metrics(out, case, option, realization, horizon):
         m[f"lat_max_{i}"] = float(np.max(np.hypot(n1, n2)[keep]))
         m[f"lat_n1_peak_{i}"], m[f"lat_n1_f_{i}"] = peak(*spectrum(t, n1))
         m[f"lat_n2_peak_{i}"], m[f"lat_n2_f_{i}"] = peak(*spectrum(t, n2))
+    # The BHA's lateral motion at the deepest sensor (6175 m, inside the elliptical section): its
+    # dominant frequency, and the principal axes of its lateral velocity over the run (aspect 1:
+    # a circular whirl; large: a planar rattle along one axis, e.g. the ellipse's major axis).
+    m["lat_f_4"] = m["lat_n1_f_4"] if m["lat_n1_peak_4"] >= m["lat_n2_peak_4"] else m["lat_n2_f_4"]
+    m["axial_over_lateral_f"] = m["axial_peak_f"] / m["lat_f_4"]
+    lam, vec = np.linalg.eigh(np.cov(np.stack([r["sensor4_lateral_velocity_n1"][keep],
+                                               r["sensor4_lateral_velocity_n2"][keep]])))
+    m["orbit_aspect"] = float(np.sqrt(lam[1] / lam[0]))
+    m["orbit_axis"] = float(np.degrees(np.arctan2(vec[1, 1], vec[0, 1])) % 180.0)
     # Anywhere along the string, from the output over time: of a run truncated to the horizon too.
     m["force_max"] = 1e-3 * float(np.max(r["max_contact_force"]))
     m["pen_max"] = 1e3 * float(np.max(r["max_penetration"]))
@@ -236,9 +245,8 @@ def metrics(out, case, option, realization, horizon):
     late = t >= t[-1] - 10.0
     m["dev_end"] = 1e3 * lateral[late].mean(axis=0)
     m["dev_n"], m["dev_e"] = m["dev_end"][0], m["dev_end"][1]
-    # The same over 120-130 s: after about 134 s (470 mm drilled) the bit element's contact points
-    # are all below the scenario's last hole section, where there is no wall unless a gauge
-    # section continues it (docs/paper_cases.md); the findings compare this window.
+    # The same over 120-130 s, the window the findings compare (kept from the runs made before the
+    # hole below the scenario's bottom had a wall, whose bit hung free after about 134 s).
     window = (t >= DEVIATION_WINDOW[0]) & (t <= DEVIATION_WINDOW[1])
     m["dev"] = 1e3 * lateral[window].mean(axis=0) if window.any() else m["dev_end"]
     m["dev_w_n"], m["dev_w_e"] = m["dev"][0], m["dev"][1]
@@ -356,6 +364,11 @@ def summary(lines, full, get, best, torsion, horizons):
         ("  the same, II (rpm)", "none", lambda a, b: b["spin_011"], None),
         ("  its frequency, I (Hz)", "0.110", lambda a, b: a["spin_011_f"], None),
         ("bit advance, I (mm)", "≈ 700", lambda a, b: a["advance"], None),
+        ("why: the BHA's lateral orbit aspect at 6175 m, I (1 = circular whirl)", "–",
+         lambda a, b: a["orbit_aspect"], None),
+        ("  the same, II", "–", lambda a, b: b["orbit_aspect"], None),
+        ("  II: bit axial peak frequency / lateral peak frequency at 6175 m", "–",
+         lambda a, b: b["axial_over_lateral_f"], None),
     ]
     best_name = OPTIONS[best][0] if best in OPTIONS else "–"
     lines += ["## Summary", "",
@@ -432,6 +445,11 @@ def report(out, args):
         ("bit off the planned path at 120–130 s, north (mm)", lambda m: m["dev_w_n"], "{:.3g}"),
         ("  east (mm)", lambda m: m["dev_w_e"], "{:.3g}"),
         ("bit's largest lateral excursion (mm)", lambda m: m["excursion"], "{:.3g}"),
+        ("6175 m: lateral spectral peak at (Hz)", lambda m: m["lat_f_4"], "{:.3g}"),
+        ("6175 m: lateral orbit aspect (1 = circular whirl)", lambda m: m["orbit_aspect"], "{:.3g}"),
+        ("6175 m: the orbit's long axis from N1 (deg)", lambda m: m["orbit_axis"], "{:.0f}"),
+        ("bit axial peak frequency / 6175 m lateral peak frequency", lambda m: m["axial_over_lateral_f"],
+         "{:.3g}"),
         ("hole depth − bit depth, first / last second (mm)",
          lambda m: m["gap_end"] - m["gap_start"], "{:+.3g}"),
         ("wall time (s)", lambda m: m["wall"], "{:.0f}"),

@@ -524,6 +524,28 @@ def save(fig, axes, path, dpi=90, fontsize=8):
     plt.close(fig)
 
 
+def figure_mechanism(out, data, orbit=(150.0, 152.0)):
+    """The ellipse's mechanism: per case, the spectra of the bit's axial velocity and of the
+    lateral velocity at 6175 m (the bit's axial peak at twice the lateral one), and the lateral
+    velocity's orbit at 6175 m over two seconds of the late run."""
+    fig, ax = plt.subplots(2, len(data), figsize=(5 * len(data), 8), squeeze=False)
+    for j, (c, r) in enumerate(data.items()):
+        t = r["time"]
+        keep = t >= SKIP
+        f, a = spectrum(t[keep], r["bit_axial_velocity"][keep] * 1e3)
+        ax[0][j].semilogy(f, a, lw=0.6, label="bit axial velocity")
+        for n in ("n1", "n2"):
+            f, a = spectrum(t[keep], r[f"sensor4_lateral_velocity_{n}"][keep] * 1e3)
+            ax[0][j].semilogy(f, a, lw=0.6, label=f"6175 m lateral {n.upper()}")
+        ax[0][j].set(title=f"Case {c}", xlabel="frequency (Hz)", ylabel="amplitude (mm/s)", xlim=(0, 20),
+                     ylim=(1e-3, None))
+        w = (t >= orbit[0]) & (t <= orbit[1])
+        ax[1][j].plot(r["sensor4_lateral_velocity_n1"][w] * 1e3, r["sensor4_lateral_velocity_n2"][w] * 1e3,
+                      lw=0.6, label=f"6175 m, {orbit[0]:g}–{orbit[1]:g} s")
+        ax[1][j].set(xlabel="lateral velocity along N1 (mm/s)", ylabel="along N2 (mm/s)", aspect="equal")
+    save(fig, ax, out / "study_mechanism.png", fontsize=7)
+
+
 def figures(out, get):
     runs = {c: out / "runs" / f"{key(c, 'default', 0)}.npz" for c in CASE_FILES}
     data = {c: np.load(p) for c, p in runs.items() if p.exists()}
@@ -540,11 +562,12 @@ def figures(out, get):
         f, a = spectrum(t, r["bit_angular_velocity"] * RPM)
         ax[1][1].plot(f, a, lw=0.7, label=f"Case {c}")
     ax[0][0].set(xlabel="time (s)", ylabel="bit axial velocity (mm/s)")
-    ax[0][1].set(xlabel="frequency (Hz)", ylabel="amplitude (mm/s)", xlim=(0, 5))
+    ax[0][1].set(xlabel="frequency (Hz)", ylabel="amplitude (mm/s)", xlim=(0, 20))
     ax[1][0].set(xlabel="time (s)", ylabel="bit speed (rpm)")
     ax[1][1].set(xlabel="frequency (Hz)", ylabel="amplitude (rpm)", xlim=(0, 1))
     ax[1][1].axvline(0.110, color="k", ls=":", lw=0.8, label="0.110 Hz (paper)")
     save(fig, ax, out / "study_bit_spectra.png")
+    figure_mechanism(out, data)
     # Figs 9-12: lateral velocities at the four depths.
     fig, ax = plt.subplots(len(DEPTHS), 2, figsize=(14, 3 * len(DEPTHS)), squeeze=False)
     for i, d in enumerate(DEPTHS, 1):

@@ -14,7 +14,8 @@
 //! reference kernels (dual-number element and contact forces) at fixed 0.1 ms.
 
 use drillstring::config::Scenario;
-use drillstring::simulation::{Inputs, Outputs, ReferenceKernels, Simulation};
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::system::{Inputs, ReferenceKernels};
 use std::time::Instant;
 
 /// Outputs are compared every millisecond (also the communication step).
@@ -30,7 +31,7 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
     let t0 = Instant::now();
     let mut sim = Simulation::from_scenario(sc, &Inputs::default()).expect("steady start");
     if !contact {
-        sim.model.contact = None;
+        sim.model.remove_contact();
     }
     let start = t0.elapsed().as_secs_f64();
     let n = (horizon / SAMPLE).round() as usize;
@@ -49,7 +50,7 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
     }
     let wall = t0.elapsed().as_secs_f64();
     let st = sim.hht.stats;
-    let s = &sim.model.string;
+    let s = &sim.model.string();
     println!(
         "[{label}] {} elements, {} unknowns ({} matrix entries), contact {}; steady start {start:.2} s",
         s.elements.len(),

@@ -12,7 +12,8 @@
 //!     mean ROP and TOB over the second half against Detournay's steady state, and the SSI
 
 use drillstring::config::{BitLawKind, Scenario};
-use drillstring::simulation::{Inputs, Outputs, Simulation};
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::system::Inputs;
 use std::time::Instant;
 
 /// Runs for `horizon` seconds in communication steps of `dt`, with the inputs `at(t)`.

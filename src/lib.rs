@@ -24,4 +24,5 @@ pub mod packed_floats;
 pub mod simulation;
 pub mod solver;
 pub mod string;
+pub mod system;
 pub mod well;

@@ -4,9 +4,9 @@
 
 mod common;
 use common::*;
-use drillstring::simulation::{Model, StringParams};
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::system::{Model, StringParams};
 use drillstring::well::{Station, Vec3, WellPath};
 
 fn curved_model() -> (Model, Vec<f64>) {
@@ -21,12 +21,12 @@ fn curved_model() -> (Model, Vec<f64>) {
     ];
     let string = DrillString::mesh(&sections, &Material::default(), &path, 100.0, 12.0).unwrap();
     let q = string.reference_coordinates(&path);
-    let mut model = Model::new(string, &path, StringParams::default());
-    let tip = model.string.nodes() - 1;
-    model
-        .nodal_moments
-        .push((tip, Vec3::new(300.0, -200.0, 100.0)));
-    (model, q)
+    let model = Model::new(string, &path, StringParams::default());
+    let tip = model.string().nodes() - 1;
+    (
+        model.with_nodal_moment(tip, Vec3::new(300.0, -200.0, 100.0)),
+        q,
+    )
 }
 
 #[test]
@@ -45,7 +45,7 @@ fn assembled_iteration_matrix_matches_finite_differences() {
         .collect();
     model.freeze_damping(&q);
     let mut v = perturb(0.3, 1.31);
-    for k in 0..model.string.nodes() {
+    for k in 0..model.string().nodes() {
         v[7 * k + 3] += 5.0;
     }
     let a = perturb(2.0, 0.53);

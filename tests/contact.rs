@@ -6,9 +6,9 @@ mod common;
 use common::*;
 use drillstring::bit::{BitLaw, Cut, DetournayBit, FormationBit, PaperBit};
 use drillstring::contact::ContactParams;
-use drillstring::simulation::{Model, StringParams};
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::system::{Model, Origin, StringParams};
 use drillstring::well::{EllipseSearch, Hole, HoleSection, Shape, Vec3, WellPath};
 
 fn circle(top: f64, bottom: f64, diameter: f64) -> HoleSection {
@@ -32,10 +32,10 @@ fn pressed_pipe(path: &WellPath, force: f64, params: StringParams) -> (Model, Ve
         ..ContactParams::default()
     };
     let mut model = model.with_contact(hole, contact);
-    let tip = model.string.nodes() - 1;
+    let tip = model.string().nodes() - 1;
     let n1 = path.at(l).normal1;
     for k in 0..3 {
-        model.nodal_loads[7 * tip + k] = force * n1[k];
+        model.nodal_loads_mut()[7 * tip + k] = force * n1[k];
     }
     let beam_stiffness = 3.0 * bending_stiffness(od, 0.1086) / l.powi(3);
     (model, q, beam_stiffness)
@@ -43,7 +43,7 @@ fn pressed_pipe(path: &WellPath, force: f64, params: StringParams) -> (Model, Ve
 
 /// The contact state of the last contact point (the tip).
 fn tip_contact(model: &Model) -> drillstring::contact::ContactState {
-    *model.contact.as_ref().unwrap().states().last().unwrap()
+    *model.contact().unwrap().states().last().unwrap()
 }
 
 /// Penetration under the part of the load the wall carries: δ = (F_c/k)^(1/e) within 1 %,
@@ -79,9 +79,9 @@ fn friction_torque_of_a_spinning_pipe() {
     let force = 4000.0;
     let (mut model, mut q, _) = pressed_pipe(&path, force, weightless());
     let omega = 6.0;
-    model.top.speed = omega;
+    model.set_top_speed(omega);
     let mut v = vec![0.0; q.len()];
-    for i in 0..model.string.nodes() {
+    for i in 0..model.string().nodes() {
         v[7 * i + 3] = omega;
     }
     solve_statics(&mut model, 0.0, &mut q, &v, 0.25).unwrap();
@@ -174,8 +174,8 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
         .with_bit(law, 1e5);
     let mut q = mesh().reference_coordinates(&path);
     let n = q.len();
-    for i in 1..full.string.nodes() {
-        let f = path.at(full.string.node_md[i]);
+    for i in 1..full.string().nodes() {
+        let f = path.at(full.string().node_md[i]);
         let off =
             f.normal1 * (0.02 * (i as f64).sin()) + f.normal2 * (0.015 * (i as f64 * 0.7).cos());
         for k in 0..3 {
@@ -187,9 +187,14 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
     // formation law is in its spring range, the depth-of-cut law cutting.
     let b = full.bit_node();
     let bit = Vec3::new(q[b], q[b + 1], q[b + 2]);
-    full.starts = [Vec3::new(q[0], q[1], q[2]), bit];
-    full.bit_angle0 = q[b + 3];
-    full.drilling.as_mut().unwrap().cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
+    full.restore_origin(Origin {
+        bit_angle: q[b + 3],
+        positions: [Vec3::new(q[0], q[1], q[2]), bit],
+        md: 0.0,
+    });
+    let mut drilling = full.drilling().unwrap().save();
+    drilling.cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
+    full.restore_drilling(Some(&drilling)).unwrap();
     full.begin_step(&q);
     bare.begin_step(&q);
     let v: Vec<f64> = (0..n)
@@ -228,8 +233,7 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
             }
         }
         let in_contact = full
-            .contact
-            .as_ref()
+            .contact()
             .unwrap()
             .states()
             .iter()

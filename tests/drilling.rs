@@ -6,8 +6,9 @@ mod common;
 use common::*;
 use drillstring::bit::PaperBit;
 use drillstring::contact::ContactParams;
-use drillstring::simulation::{Inputs, Model, Simulation, StringParams};
+use drillstring::simulation::Simulation;
 use drillstring::solver::HhtParams;
+use drillstring::system::{Inputs, Model, StringParams};
 use drillstring::well::{Hole, HoleSection, Shape};
 
 /// A uniform 5" string on bottom in a straight 8½" hole, rotating and fed steadily.

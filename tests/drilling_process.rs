@@ -3,7 +3,8 @@
 //! cut, MSE, stick-slip index, bit on bottom) agree with independent numbers.
 
 use drillstring::config::{BitLawKind, Scenario};
-use drillstring::simulation::{Inputs, Outputs, Simulation};
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::system::Inputs;
 use std::f64::consts::{PI, TAU};
 
 /// A short vertical string (1150 m) with the depth-of-cut law: tests/data/vertical_detournay.json.

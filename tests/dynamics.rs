@@ -3,8 +3,9 @@
 
 mod common;
 use common::*;
-use drillstring::simulation::{Simulation, StringParams};
+use drillstring::simulation::Simulation;
 use drillstring::solver::HhtParams;
+use drillstring::system::StringParams;
 use drillstring::well::WellPath;
 
 /// |Σ x_n w_n e^{−2πi f t_n}| with a Hann window w.
@@ -52,7 +53,7 @@ fn natural_frequencies(path: &WellPath) {
     let (mut model, mut q) = uniform_model(path, tube(od, id, l, None), 5.0, weightless());
     let top = path.at(0.0);
     let (eps, twist) = (1e-4, 1e-3);
-    for (i, &md) in model.string.node_md.iter().enumerate() {
+    for (i, &md) in model.string().node_md.iter().enumerate() {
         for k in 0..3 {
             q[7 * i + k] = top.position[k] + top.tangent[k] * md * (1.0 + eps);
             if i > 0 {
@@ -62,9 +63,9 @@ fn natural_frequencies(path: &WellPath) {
         q[7 * i + 3] = twist * md;
     }
     q[6] = 1.0 + eps;
-    model.top.speed = 0.0;
+    model.set_top_speed(0.0);
     let v = vec![0.0; q.len()];
-    let tip = model.string.nodes() - 1;
+    let tip = model.string().nodes() - 1;
     let (h, record_every, steps) = (2e-4, 5, 15_000);
     let mut sim = Simulation::new(model, &q, &v, HhtParams::with_alpha(0.0), h).unwrap();
     let (mut axial, mut torsion) = (Vec::new(), Vec::new());
@@ -134,7 +135,7 @@ fn undamped_trapezoidal_rule_conserves_energy() {
     let (model, q) = uniform_model(&path, tube(0.1492, 0.1274, 100.0, Some(36.9)), 10.0, params);
     let l = 100.0;
     let mut v = vec![0.0; q.len()];
-    for (i, &md) in model.string.node_md.iter().enumerate().skip(1) {
+    for (i, &md) in model.string().node_md.iter().enumerate().skip(1) {
         let s = md / l;
         v[7 * i] = 0.5 * s * s; // lateral, north
         v[7 * i + 1] = -0.2 * s; // lateral, east

@@ -4,13 +4,13 @@
 mod common;
 use common::*;
 use drillstring::beam::SectionProps;
-use drillstring::simulation::Model;
 use drillstring::string::{DrillString, Material};
+use drillstring::system::Model;
 use drillstring::well::Vec3;
 use nalgebra::{Rotation3, Unit};
 
 fn elastic(model: &Model, q: &[f64]) -> (f64, Vec<f64>) {
-    let s = &model.string;
+    let s = &model.string();
     let mut f = vec![0.0; q.len()];
     let mut energy = 0.0;
     for (e, el) in s.elements.iter().enumerate() {
@@ -31,8 +31,8 @@ fn rigid_translation_and_spin_are_force_free() {
         let path = straight_path(inc, azi);
         let (model, mut q) =
             uniform_model(&path, tube(0.1492, 0.1274, 300.0, None), 30.0, weightless());
-        let ea = model.string.elements[0].props.ea;
-        for i in 0..model.string.nodes() {
+        let ea = model.string().elements[0].props.ea;
+        for i in 0..model.string().nodes() {
             for (k, d) in [12.3, -4.5, 7.7].iter().enumerate() {
                 q[7 * i + k] += d;
             }

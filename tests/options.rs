@@ -9,9 +9,10 @@ use common::*;
 use drillstring::config::Scenario;
 use drillstring::contact::{ContactParams, contact_load};
 use drillstring::imbalance::Imbalance;
-use drillstring::simulation::{GRAVITY, Inputs, Model, Simulation};
+use drillstring::simulation::Simulation;
 use drillstring::solver::{Dynamics, Tangent};
 use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::system::{GRAVITY, Inputs, Model};
 use drillstring::well::{EllipseSearch, Shape, Vec3, paper_closest_point};
 
 /// The paper's hole and a stabilizer: 453 × 337.36 mm, 333.4 mm.
@@ -103,9 +104,9 @@ fn case2(gauge_length: f64) -> Scenario {
 /// penetration and normal force.
 fn bit_contact_with_offset(sc: &Scenario, offset: f64) -> Vec<(f64, f64)> {
     let (mut model, mut q) = Model::from_scenario(sc).unwrap();
-    let nodes = model.string.nodes();
+    let nodes = model.string().nodes();
     for node in [nodes - 2, nodes - 1] {
-        let n1 = model.path().at(model.string.node_md[node]).normal1;
+        let n1 = model.path().at(model.string().node_md[node]).normal1;
         for k in 0..3 {
             q[7 * node + k] += offset * n1[k];
         }
@@ -115,7 +116,7 @@ fn bit_contact_with_offset(sc: &Scenario, offset: f64) -> Vec<(f64, f64)> {
     let zeros = vec![0.0; n];
     let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
     model.evaluate(0.0, &q, &zeros, &zeros, &mut i, &mut f, None);
-    let contact = model.contact.as_ref().unwrap();
+    let contact = model.contact().unwrap();
     let states = contact.states();
     states[states.len() - 4..]
         .iter()
@@ -127,7 +128,7 @@ fn bit_contact_with_offset(sc: &Scenario, offset: f64) -> Vec<(f64, f64)> {
 fn gauge_section_holds_the_bit_in_its_own_hole() {
     let sc = case2(5.0);
     let (model, _) = Model::from_scenario(&sc).unwrap();
-    let hole = model.contact.as_ref().unwrap().hole();
+    let hole = model.contact().unwrap().hole();
     let bit_radius = 0.3334 / 2.0;
     for md in [6265.01, 6269.0, 6270.0, 6271.5] {
         assert_eq!(
@@ -172,13 +173,13 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
     let sc = Scenario::from_json(INCLINED, None).unwrap();
     let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
     let m = &sim.model;
-    let nodes = m.string.nodes();
+    let nodes = m.string().nodes();
     let g_axis = Vec3::new(0.0, 0.0, GRAVITY);
     // Mid-string nodes, far from the clamp and the bit: the transverse part of gravity.
     let mid: Vec<usize> = (nodes / 4..3 * nodes / 4).collect();
     let frames: Vec<_> = mid
         .iter()
-        .map(|&i| m.path().at(m.string.node_md[i]))
+        .map(|&i| m.path().at(m.string().node_md[i]))
         .collect();
     let lateral = |t: Vec3| g_axis - t * t.dot(&g_axis);
     let (q0, v0, a0) = (sim.hht.q().to_vec(), sim.hht.v(), sim.hht.a());
@@ -198,7 +199,7 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
         sim.step(t / 8.0).unwrap();
     }
     let q = sim.hht.q();
-    let feed = sim.model.top.feed;
+    let feed = sim.model.top().feed;
     for (&i, f) in mid.iter().zip(&frames) {
         let moved = node_position(q, i) - node_position(&q0, i);
         let along = moved.dot(&f.tangent);
@@ -264,13 +265,12 @@ fn imbalance_jacobian_matches_finite_differences() {
             10.0,
         )
     };
-    let mut model = Model::new(mesh().unwrap(), &path, weightless());
+    let mut model = Model::new(mesh().unwrap(), &path, weightless()).with_imbalance(|_| 3e-3);
     let mut bare = Model::new(mesh().unwrap(), &path, weightless());
-    model.imbalance = Imbalance::new(&model.string, &path, |_| 3e-3);
-    let mut q = model.string.reference_coordinates(&path);
+    let mut q = model.string().reference_coordinates(&path);
     let n = q.len();
     let (mut v, mut a) = (vec![0.0; n], vec![0.0; n]);
-    for i in 0..model.string.nodes() {
+    for i in 0..model.string().nodes() {
         q[7 * i + 3] = 0.4 * i as f64;
         v[7 * i + 3] = 5.0 + i as f64;
         a[7 * i + 3] = 2.0 - i as f64;
@@ -340,7 +340,7 @@ fn eccentric_collars_in_the_papers_scenario_carry_m_e_omega_squared() {
     }
     let (mut plain, q) = Model::from_scenario(&sc).unwrap();
     let (mut model, _) = Model::from_scenario(&with).unwrap();
-    assert!(plain.imbalance.is_none() && model.imbalance.is_some());
+    assert!(plain.imbalance().is_none() && model.imbalance().is_some());
     let n = q.len();
     let omega = 6.0;
     let v: Vec<f64> = (0..n)
@@ -353,7 +353,7 @@ fn eccentric_collars_in_the_papers_scenario_carry_m_e_omega_squared() {
     );
     // Free rows start at node 1's position; sum the position rows of the difference.
     let mut total = Vec3::zeros();
-    for node in 1..model.string.nodes() {
+    for node in 1..model.string().nodes() {
         let r = 7 * node - FIRST_FREE;
         total += Vec3::new(x[r] - y[r], x[r + 1] - y[r + 1], x[r + 2] - y[r + 2]);
     }
@@ -399,12 +399,12 @@ fn paper_search_runs_from_the_nearest_walls_equilibrium() {
     let mut sc = case2(0.0);
     sc.contact.ellipse_search = EllipseSearch::Paper;
     let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
-    let search = |sim: &Simulation| sim.model.contact.as_ref().unwrap().params.ellipse_search;
+    let search = |sim: &Simulation| sim.model.contact().unwrap().params.ellipse_search;
     assert_eq!(search(&sim), EllipseSearch::Paper);
     sim.step(0.05).unwrap();
     // The same start as the nearest search's: the statics are the same problem.
     let mut nearest = Simulation::from_scenario(&case2(0.0), &Inputs::default()).unwrap();
-    assert_eq!(sim.model.start_md, nearest.model.start_md);
+    assert_eq!(sim.model.origin().md, nearest.model.origin().md);
     nearest.step(0.05).unwrap();
     assert_eq!(search(&nearest), EllipseSearch::Nearest);
 }

@@ -4,7 +4,7 @@
 use drillstring::adapter::VARIABLES;
 use drillstring::config::{BitLawKind, DEFAULT_SCENARIO, PARAMETER_KEYS, Scenario};
 use drillstring::constants;
-use drillstring::simulation::Model;
+use drillstring::system::Model;
 use fmi2::Causality;
 
 fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
@@ -23,7 +23,7 @@ fn embedded_default_is_the_paper_string() {
     assert_eq!(sc.string.len(), 13);
     assert!((sc.string_length() - 6245.23).abs() < 1e-9);
     let (model, _) = Model::from_scenario(&sc).unwrap();
-    let (length, mass) = model.string.length_and_mass();
+    let (length, mass) = model.string().length_and_mass();
     assert!((length - 6245.23).abs() < 1e-9);
     // Table 1: about 2.59 MN in air.
     assert!(
@@ -32,10 +32,10 @@ fn embedded_default_is_the_paper_string() {
         mass * 9.80665
     );
     // Element breaks at every section boundary, none longer than 47.5 m.
-    assert!(model.string.elements.iter().all(|e| e.le <= 47.5 + 1e-9));
+    assert!(model.string().elements.iter().all(|e| e.le <= 47.5 + 1e-9));
     assert_eq!(
         model
-            .string
+            .string()
             .element_section
             .windows(2)
             .filter(|w| w[0] != w[1])
@@ -127,7 +127,7 @@ fn ellipse_sections_and_csv_survey() {
     assert_eq!(sc.stations().len(), 3);
     assert_eq!(sc.stations()[1].md, 3000.0);
     let (model, _) = Model::from_scenario(&sc).unwrap();
-    let hole = model.contact.as_ref().unwrap().hole();
+    let hole = model.contact().unwrap().hole();
     assert!(matches!(
         hole.section_at(6200.0).unwrap().shape,
         drillstring::well::Shape::Ellipse { orientation, .. } if (orientation - std::f64::consts::FRAC_PI_2).abs() < 1e-12

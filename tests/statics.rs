@@ -3,8 +3,8 @@
 
 mod common;
 use common::*;
-use drillstring::simulation::StringParams;
 use drillstring::solver::solve_statics;
+use drillstring::system::StringParams;
 use drillstring::well::Vec3;
 
 /// Cantilever 9.5 m, 149.2/127.4 mm, clamped at the top, tip load normal to the axis:
@@ -18,10 +18,10 @@ fn cantilever_tip_deflection() {
         let frame = path.at(0.0);
         for force in [200.0, 1000.0, 5000.0] {
             let (mut model, mut q) = uniform_model(&path, tube(od, id, l, None), 2.5, weightless());
-            let tip = model.string.nodes() - 1;
+            let tip = model.string().nodes() - 1;
             let dir = frame.normal1 * 0.6 + frame.normal2 * 0.8;
             for k in 0..3 {
-                model.nodal_loads[7 * tip + k] = force * dir[k];
+                model.nodal_loads_mut()[7 * tip + k] = force * dir[k];
             }
             let q0 = q.clone();
             let rest = vec![0.0; q.len()];
@@ -53,12 +53,11 @@ fn pure_bending_arc() {
     let exact = f.tangent * (r * angle.sin()) + f.normal1 * (r * (1.0 - angle.cos()));
     let mut errors = Vec::new();
     for n_el in [4, 8, 12, 16] {
-        let (mut model, mut q) =
+        let (model, mut q) =
             uniform_model(&path, tube(od, id, l, None), l / n_el as f64, weightless());
-        let tip = model.string.nodes() - 1;
-        model
-            .nodal_moments
-            .push((tip, f.normal2 * (std::f64::consts::PI * ej / (3.0 * l))));
+        let tip = model.string().nodes() - 1;
+        let mut model =
+            model.with_nodal_moment(tip, f.normal2 * (std::f64::consts::PI * ej / (3.0 * l)));
         let rest = vec![0.0; q.len()];
         solve_statics(&mut model, 0.0, &mut q, &rest, 0.1).unwrap();
         errors.push((node_position(&q, tip) - exact).norm() / l);
@@ -88,7 +87,7 @@ fn hanging_string_stretch_and_hook_load() {
     };
     let path = straight_path(0.0, 0.0);
     let (mut model, mut q) = uniform_model(&path, tube(od, id, l, Some(mass)), 47.5, params);
-    let tip = model.string.nodes() - 1;
+    let tip = model.string().nodes() - 1;
     let q0 = q.clone();
     let rest = vec![0.0; q.len()];
     solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();

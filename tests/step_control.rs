@@ -3,7 +3,8 @@
 //! restore that repeats the run bit for bit with the controller's memory.
 
 use drillstring::config::{BitLawKind, Scenario};
-use drillstring::simulation::{Inputs, Outputs, Simulation};
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::system::Inputs;
 
 /// The short vertical string (tests/data/vertical_detournay.json) with the formation law and
 /// the block velocity as the feed, at the default step control (1 ms, 1e-7).

@@ -10,7 +10,8 @@ mod outputs;
 mod parameters;
 
 use crate::config::{BitLawKind, Scenario};
-use crate::simulation::{Inputs, Outputs, SavedState, Simulation};
+use crate::simulation::{Outputs, SavedState, Simulation};
+use crate::system::Inputs;
 use fmi2::{Causality, Error, Phase, Variable};
 use std::path::{Path, PathBuf};
 
@@ -263,7 +264,7 @@ impl fmi2::Model for Drillstring {
         if self.profile_file.is_empty() {
             return Ok(());
         }
-        let contact = self.sim.as_ref().and_then(|s| s.model.contact.as_ref());
+        let contact = self.sim.as_ref().and_then(|s| s.model.contact());
         outputs::write_profile(&self.profile_file, contact)
             .map_err(|e| Error::new(format!("profile_file {}: {e}", self.profile_file)))
     }

@@ -1,10 +1,10 @@
 //! Builders shared by the validation tests.
 #![allow(dead_code)]
 
-use drillstring::simulation::{Model, StringParams};
 use drillstring::solver::{Dynamics, SparsePattern};
 use drillstring::string::FIRST_FREE;
 use drillstring::string::{DrillString, Material, SectionSpec};
+use drillstring::system::{Model, StringParams};
 use drillstring::well::{Station, Vec3, WellPath};
 
 /// A straight hole from the rig floor at inclination `inc_deg` and azimuth `azi_deg`.

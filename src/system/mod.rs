@@ -1,0 +1,335 @@
+//! The system: the meshed string with gravity, nodal loads, Rayleigh damping, wall contact, the
+//! bit and the driven top node, as one [`Dynamics`](crate::solver::Dynamics) (docs/physics.md; the inputs: docs/fmi.md).
+//!
+//! - this file: [`Model`], its constructor, builders and accessors, and the operator's
+//!   [`Inputs`];
+//! - `loads`: the assembly of inertia, elastic, damping, external, contact and bit loads, the
+//!   `Dynamics` implementation and the benchmark's [`ReferenceKernels`];
+//! - `build`: a scenario → a model ([`Model::from_scenario`]);
+//! - `start`: the start state, steady drilling or rest ([`Model::initial_state`]), and the
+//!   [`Origin`] the bit is measured from.
+
+mod build;
+mod loads;
+mod start;
+
+pub use loads::ReferenceKernels;
+pub use start::Origin;
+
+use crate::beam::{ElementMatrix, NODE_DOFS};
+use crate::bit::{BitLaw, BitState};
+use crate::contact::{ContactParams, ContactState, WallContact};
+use crate::drilling::{Drilling, DrillingState};
+use crate::feed::Autodriller;
+use crate::imbalance::Imbalance;
+use crate::string::DrillString;
+use crate::well::{Hole, Vec3, WellPath};
+
+/// Standard gravity (m/s²).
+pub const GRAVITY: f64 = 9.80665;
+
+/// Model constants of the string itself (docs/physics.md, "Energies, mass and forces").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StringParams {
+    /// Gravitational acceleration along +z (m/s²); 0 switches gravity off.
+    pub gravity: f64,
+    /// Mud density (kg/m³) for buoyancy; 0 = no fluid.
+    pub mud_density: f64,
+    /// Rayleigh mass coefficient α_m (1/s).
+    pub rayleigh_alpha: f64,
+    /// Rayleigh stiffness coefficient β_k (s).
+    pub rayleigh_beta: f64,
+}
+
+impl Default for StringParams {
+    /// Standard gravity and the FMI parameters' defaults ([`crate::constants`]).
+    fn default() -> Self {
+        use crate::constants as c;
+        StringParams {
+            gravity: GRAVITY,
+            mud_density: c::MUD_DENSITY.start,
+            rayleigh_alpha: c::RAYLEIGH_ALPHA.start,
+            rayleigh_beta: c::RAYLEIGH_BETA.start,
+        }
+    }
+}
+
+/// The top drive: spin rate and axial feed of the top node along the hole axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TopDrive {
+    /// Angular speed (rad/s).
+    pub speed: f64,
+    /// Feed velocity along the top tangent, positive down the hole (m/s).
+    pub feed: f64,
+}
+
+/// The operator's commands (docs/fmi.md, "Inputs").
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Inputs {
+    /// Top-drive angular speed (rad/s).
+    pub top_drive_speed: f64,
+    /// Static weight on bit W0 (N).
+    pub wob_setpoint: f64,
+    /// Downward feed velocity of the string top (m/s).
+    pub block_velocity: f64,
+}
+
+impl Default for Inputs {
+    /// 60 rpm, 100 kN, 3.5 mm/s: the FMI inputs' start values ([`crate::constants`]).
+    fn default() -> Self {
+        use crate::constants as c;
+        Inputs {
+            top_drive_speed: c::TOP_DRIVE_SPEED.start,
+            wob_setpoint: c::WOB_SETPOINT.start,
+            block_velocity: c::BLOCK_VELOCITY.start,
+        }
+    }
+}
+
+/// The string as a [`Dynamics`](crate::solver::Dynamics): elastic, inertia, damping, gravity and nodal loads, and, if
+/// added, wall contact, the bit and mass imbalance.
+pub struct Model {
+    string: DrillString,
+    params: StringParams,
+    top: TopDrive,
+    /// Constant nodal loads over all coordinates (forces on r, torques on θ).
+    nodal_loads: Vec<f64>,
+    /// Moments (N·m, global vector) applied at nodes through their slope.
+    nodal_moments: Vec<(usize, Vec3)>,
+    /// Wall contact along the string, if there is a hole.
+    contact: Option<WallContact>,
+    /// The bit on bottom, the hole it cuts and the feed, if drilling.
+    drilling: Option<Drilling>,
+    /// Eccentric mass centres along the string, if any section has one.
+    imbalance: Option<Imbalance>,
+    /// The WOB setpoint (N): the autodriller's, and the prescribed law's W0.
+    wob_setpoint: f64,
+    /// The block velocity input (m/s): the feed unless the autodriller feeds.
+    block_velocity: f64,
+    /// Statics balances the revolution-averaged loads: the start's steady bit load, a constant
+    /// force, and no imbalance (its rotating load averages to zero).
+    steady_bit_load: bool,
+    /// Where the run started.
+    origin: Origin,
+    path: WellPath,
+    weight: Vec<f64>,
+    damping: Vec<ElementMatrix>,
+    /// The configuration the damping was frozen at.
+    damping_q: Vec<f64>,
+    load_scale: f64,
+    top_axis: [f64; 3],
+    /// Hole axis at the bit, tracked each step.
+    bit_axis: Vec3,
+}
+
+impl Model {
+    /// The string along `path` with gravity, buoyancy and Rayleigh damping as `params` say, at
+    /// rest (no contact, no bit, no loads); the damping is frozen by [`Model::freeze_damping`].
+    pub fn new(string: DrillString, path: &WellPath, params: StringParams) -> Self {
+        let n = string.dofs();
+        let mut weight = vec![0.0; n];
+        for (e, el) in string.elements.iter().enumerate() {
+            let w = loads::buoyed_weight(&string, e, &params);
+            string.scatter(e, &el.distributed_load([0.0, 0.0, w]), &mut weight);
+        }
+        let t = path.at(string.node_md[0]).tangent;
+        let bit_axis = path.at(*string.node_md.last().unwrap_or(&0.0)).tangent;
+        Model {
+            damping: vec![ElementMatrix::zeros(); string.elements.len()],
+            damping_q: Vec::new(),
+            nodal_loads: vec![0.0; n],
+            nodal_moments: Vec::new(),
+            contact: None,
+            drilling: None,
+            imbalance: None,
+            wob_setpoint: 0.0,
+            block_velocity: 0.0,
+            steady_bit_load: false,
+            origin: Origin::default(),
+            path: path.clone(),
+            weight,
+            load_scale: 1.0,
+            top_axis: [t.x, t.y, t.z],
+            bit_axis,
+            top: TopDrive {
+                speed: 0.0,
+                feed: 0.0,
+            },
+            params,
+            string,
+        }
+    }
+
+    /// Adds wall contact with the hole.
+    pub fn with_contact(mut self, hole: Hole, params: ContactParams) -> Self {
+        self.contact = Some(WallContact::new(&self.string, hole, params));
+        self
+    }
+
+    /// Puts the bit on bottom with a bit–rock law and a WOB setpoint; the block velocity input
+    /// feeds the string.
+    pub fn with_bit(mut self, law: Box<dyn BitLaw>, wob_setpoint: f64) -> Self {
+        self.drilling = Some(Drilling::new(law, self.bit_radius()));
+        self.wob_setpoint = wob_setpoint;
+        self
+    }
+
+    /// Lets an autodriller feed the string to hold the WOB setpoint, its block velocity limited
+    /// to `max_velocity` and its gains tuned to the string's axial stiffness.
+    pub fn with_autodriller(mut self, max_velocity: f64) -> Self {
+        let compliance: f64 = self.string.elements.iter().map(|e| e.le / e.props.ea).sum();
+        if let Some(d) = self.drilling.as_mut() {
+            d.autodriller = Some(Autodriller::tuned(1.0 / compliance, max_velocity));
+        }
+        self
+    }
+
+    /// Gives section i's mass centre the offset `eccentricity(i)` from the axis (m): a mass
+    /// imbalance, none if every offset is 0.
+    pub fn with_imbalance(mut self, eccentricity: impl Fn(usize) -> f64) -> Self {
+        self.imbalance = Imbalance::new(&self.string, &self.path, eccentricity);
+        self
+    }
+
+    /// Adds a constant moment (N·m, global vector) on node `node`'s cross-section.
+    pub fn with_nodal_moment(mut self, node: usize, moment: Vec3) -> Self {
+        self.nodal_moments.push((node, moment));
+        self
+    }
+
+    /// Takes the wall contact away: the string moves as if in open space.
+    pub fn remove_contact(&mut self) {
+        self.contact = None;
+    }
+
+    /// The meshed string.
+    pub fn string(&self) -> &DrillString {
+        &self.string
+    }
+
+    /// The string's gravity, buoyancy and damping constants.
+    pub fn params(&self) -> &StringParams {
+        &self.params
+    }
+
+    /// The planned well path the string was meshed along.
+    pub fn path(&self) -> &WellPath {
+        &self.path
+    }
+
+    /// The top drive's speed and feed in effect.
+    pub fn top(&self) -> TopDrive {
+        self.top
+    }
+
+    /// Sets the top drive's speed (rad/s), leaving the feed and the WOB setpoint.
+    pub fn set_top_speed(&mut self, speed: f64) {
+        self.top.speed = speed;
+    }
+
+    /// The constant nodal loads over all coordinates (forces on r, torques on θ), to set.
+    pub fn nodal_loads_mut(&mut self) -> &mut [f64] {
+        &mut self.nodal_loads
+    }
+
+    /// The wall contact, if there is a hole.
+    pub fn contact(&self) -> Option<&WallContact> {
+        self.contact.as_ref()
+    }
+
+    /// The drilling process at the bit, if the bit is on bottom.
+    pub fn drilling(&self) -> Option<&Drilling> {
+        self.drilling.as_ref()
+    }
+
+    /// The mass imbalance, if a section has one.
+    pub fn imbalance(&self) -> Option<&Imbalance> {
+        self.imbalance.as_ref()
+    }
+
+    /// The configuration the damping was frozen at ([`Model::freeze_damping`]).
+    pub fn damping_q(&self) -> &[f64] {
+        &self.damping_q
+    }
+
+    /// The bit's radius: the last element's outer radius.
+    pub fn bit_radius(&self) -> f64 {
+        self.string
+            .elements
+            .last()
+            .map_or(0.0, |e| e.props.outer_radius)
+    }
+
+    /// What the bit law sees at (q, q̇).
+    pub fn bit_state(&self, q: &[f64], v: &[f64]) -> BitState {
+        let b = self.bit_node();
+        let moved = Vec3::new(q[b], q[b + 1], q[b + 2]) - self.origin.positions[1];
+        BitState {
+            angle: q[b + 3] - self.origin.bit_angle,
+            spin: v[b + 3],
+            position: moved.dot(&self.bit_axis),
+            wob_setpoint: self.wob_setpoint,
+        }
+    }
+
+    /// Index of the first coordinate of the bit node.
+    pub fn bit_node(&self) -> usize {
+        NODE_DOFS * (self.string.nodes() - 1)
+    }
+
+    /// The axial force the hook carries: minus the top drive's reaction (row i of I + F) along
+    /// the hole axis at the top.
+    pub fn hook_load(&self, reaction: impl Fn(usize) -> f64) -> f64 {
+        -(0..3).map(|i| reaction(i) * self.top_axis[i]).sum::<f64>()
+    }
+
+    /// Hole axis at the top and at the bit.
+    pub fn axes(&self) -> (Vec3, Vec3) {
+        (Vec3::from(self.top_axis), self.bit_axis)
+    }
+
+    /// The operator's commands in effect.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            top_drive_speed: self.top.speed,
+            wob_setpoint: self.wob_setpoint,
+            block_velocity: self.block_velocity,
+        }
+    }
+
+    /// Applies the operator's commands; the block velocity feeds the string unless the
+    /// autodriller does.
+    pub fn set_inputs(&mut self, inputs: &Inputs) {
+        self.top.speed = inputs.top_drive_speed;
+        self.block_velocity = inputs.block_velocity;
+        self.wob_setpoint = inputs.wob_setpoint;
+        match self.drilling.as_ref().and_then(|d| d.autodriller) {
+            Some(a) => self.top.feed = a.velocity,
+            None => self.top.feed = inputs.block_velocity,
+        }
+    }
+
+    /// Restores the contact points' tracked depths, states and maxima of a saved run, and the
+    /// hole sections under them.
+    pub fn restore_contact(
+        &mut self,
+        md: &[f64],
+        states: &[ContactState],
+        maxima: &[[f64; 3]],
+    ) -> Result<(), String> {
+        if let Some(c) = self.contact.as_mut() {
+            c.restore(md, states, maxima)?;
+            c.relocate(&self.path);
+        }
+        Ok(())
+    }
+
+    /// Restores the drilling process of a saved run: both drilling, or neither.
+    pub fn restore_drilling(&mut self, saved: Option<&DrillingState>) -> Result<(), String> {
+        match (self.drilling.as_mut(), saved) {
+            (Some(d), Some(saved)) => d.restore(saved),
+            (None, None) => Ok(()),
+            _ => Err("saved state: drilling and not drilling models differ".into()),
+        }
+    }
+}

@@ -41,7 +41,9 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
         if reference {
             let h_max = sim.internal_step;
             let mut model = ReferenceKernels::new(&mut sim.model);
-            sim.hht.advance(&mut model, SAMPLE, h_max)
+            sim.hht
+                .advance(&mut model, SAMPLE, h_max)
+                .map_err(drillstring::Error::Step)
         } else {
             sim.step(SAMPLE)
         }

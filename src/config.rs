@@ -8,11 +8,12 @@
 //! (docs/fmi.md, "Parameters and the scenario file"). They stay fields of [`Scenario`] for the
 //! Rust API, with the parameters' defaults and ranges ([`crate::constants`]).
 
+use crate::Error;
 use crate::constants::{self as c, Constant};
 use crate::contact::ContactParams;
 use crate::solver::HhtParams;
 use crate::string::Material;
-use crate::well::EllipseSearch;
+use crate::well::{EllipseSearch, check_apart, check_station_order};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -181,15 +182,15 @@ impl BitLawKind {
     pub const NAMES: [&'static str; 3] = ["formation", "detournay", "prescribed"];
 
     /// The law of a name, or a message listing the names.
-    pub fn parse(name: &str) -> Result<Self, String> {
+    pub fn parse(name: &str) -> Result<Self, Error> {
         match name {
             "formation" => Ok(BitLawKind::Formation),
             "detournay" => Ok(BitLawKind::Detournay),
             "prescribed" => Ok(BitLawKind::Prescribed),
-            _ => Err(format!(
+            _ => Err(Error::Scenario(format!(
                 "bit_law '{name}' is not one of {}",
                 Self::NAMES.join(", ")
-            )),
+            ))),
         }
     }
 
@@ -283,7 +284,7 @@ pub const PARAMETER_KEYS: [(&str, &str); 28] = [
 
 /// Refuses a scenario text that sets a model constant of [`PARAMETER_KEYS`], naming the key and
 /// the parameter. Text that is not a JSON object is left to the typed parse to report.
-fn refuse_parameter_keys(text: &str) -> Result<(), ConfigError> {
+fn refuse_parameter_keys(text: &str) -> Result<(), Error> {
     let Ok(serde_json::Value::Object(top)) = serde_json::from_str(text) else {
         return Ok(());
     };
@@ -300,21 +301,12 @@ fn refuse_parameter_keys(text: &str) -> Result<(), ConfigError> {
 }
 
 /// An invalid scenario, with a message naming the file, key or field.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ConfigError(pub String);
-
-impl std::fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-fn err<T>(msg: String) -> Result<T, ConfigError> {
-    Err(ConfigError(msg))
+fn err<T>(msg: String) -> Result<T, Error> {
+    Err(Error::Scenario(msg))
 }
 
 /// Checks `lo < x` (or `lo ≤ x` when `closed`) and `x ≤ hi`, naming the field.
-fn check(field: &str, x: f64, lo: f64, closed: bool, hi: f64) -> Result<(), ConfigError> {
+fn check(field: &str, x: f64, lo: f64, closed: bool, hi: f64) -> Result<(), Error> {
     let above = if closed { x >= lo } else { x > lo };
     if x.is_finite() && above && x <= hi {
         return Ok(());
@@ -330,23 +322,23 @@ fn check(field: &str, x: f64, lo: f64, closed: bool, hi: f64) -> Result<(), Conf
 
 /// Checks a model constant against its parameter's range [min, max] ([`crate::constants`]),
 /// naming the scenario field.
-fn check_constant(field: &str, x: f64, k: &Constant) -> Result<(), ConfigError> {
+fn check_constant(field: &str, x: f64, k: &Constant) -> Result<(), Error> {
     check(field, x, k.min, true, k.max)
 }
 
 impl Scenario {
     /// Parses and validates a scenario from JSON text; `base` resolves `survey_csv`.
-    pub fn from_json(text: &str, base: Option<&Path>) -> Result<Self, ConfigError> {
+    pub fn from_json(text: &str, base: Option<&Path>) -> Result<Self, Error> {
         refuse_parameter_keys(text)?;
         let mut s: Scenario =
-            serde_json::from_str(text).map_err(|e| ConfigError(format!("scenario: {e}")))?;
+            serde_json::from_str(text).map_err(|e| Error::Scenario(format!("scenario: {e}")))?;
         if let Some(csv) = &s.survey_csv {
             if s.survey.is_some() {
                 return err("scenario: give either survey or survey_csv, not both".into());
             }
             let path = base.map_or_else(|| Path::new(csv).to_path_buf(), |b| b.join(csv));
             let text = std::fs::read_to_string(&path).map_err(|e| {
-                ConfigError(format!("survey_csv: cannot read {}: {e}", path.display()))
+                Error::Scenario(format!("survey_csv: cannot read {}: {e}", path.display()))
             })?;
             s.survey = Some(parse_survey_csv(&text)?);
         }
@@ -355,11 +347,11 @@ impl Scenario {
     }
 
     /// Reads and validates a scenario file.
-    pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
+    pub fn from_file(path: &Path) -> Result<Self, Error> {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| ConfigError(format!("scenario file {}: {e}", path.display())))?;
+            .map_err(|e| Error::Scenario(format!("scenario file {}: {e}", path.display())))?;
         Scenario::from_json(&text, path.parent())
-            .map_err(|e| ConfigError(format!("{}: {}", path.display(), e.0)))
+            .map_err(|e| Error::Scenario(format!("{}: {e}", path.display())))
     }
 
     /// The embedded default (the paper's scenario).
@@ -378,7 +370,7 @@ impl Scenario {
     }
 
     /// Checks every value, naming the field of the first that is out of range.
-    pub fn validate(&self) -> Result<(), ConfigError> {
+    pub fn validate(&self) -> Result<(), Error> {
         if self.string.is_empty() {
             return err("string: at least one section is needed".into());
         }
@@ -413,13 +405,8 @@ impl Scenario {
                     st.md
                 ));
             }
-            if i > 0 && st.md <= survey[i - 1].md {
-                return err(format!(
-                    "survey[{i}].md must be greater than survey[{}].md {}, got {}",
-                    i - 1,
-                    survey[i - 1].md,
-                    st.md
-                ));
+            if i > 0 {
+                check_station_order(i, survey[i - 1].md, st.md)?;
             }
         }
         check("bit_depth", self.bit_depth, 0.0, false, 50_000.0)?;
@@ -459,12 +446,7 @@ impl Scenario {
         let mut sorted: Vec<&HoleEntry> = self.hole.iter().collect();
         sorted.sort_by(|a, b| a.top.total_cmp(&b.top));
         for w in sorted.windows(2) {
-            if w[1].top < w[0].bottom - 1e-6 {
-                return err(format!(
-                    "hole: sections [{}, {}] and [{}, {}] overlap",
-                    w[0].top, w[0].bottom, w[1].top, w[1].bottom
-                ));
-            }
+            check_apart([w[0].top, w[0].bottom], [w[1].top, w[1].bottom])?;
         }
         let top_md = (self.bit_depth - self.string_length()).max(0.0);
         let mut covered = top_md;
@@ -567,7 +549,7 @@ impl Scenario {
 }
 
 /// Stations from CSV text: `md,inc,azi` per line (degrees), an optional header line, `#` comments.
-pub fn parse_survey_csv(text: &str) -> Result<Vec<SurveyEntry>, ConfigError> {
+pub fn parse_survey_csv(text: &str) -> Result<Vec<SurveyEntry>, Error> {
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.trim();

@@ -8,6 +8,7 @@
 
 #![deny(missing_docs)]
 
+use crate::Error;
 use crate::autodiff::{Dual, Real, dot};
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, MaterialPoint};
 use crate::string::DrillString;
@@ -190,14 +191,14 @@ impl WallContact {
         md: &[f64],
         states: &[ContactState],
         maxima: &[[f64; 3]],
-    ) -> Result<(), String> {
+    ) -> Result<(), Error> {
         let n = self.points.len();
         if md.len() != n || states.len() != n || maxima.len() != n {
-            return Err(format!(
+            return Err(Error::State(format!(
                 "saved contact has {} points, the model {}",
                 md.len(),
                 self.points.len()
-            ));
+            )));
         }
         for (p, &m) in self.points.iter_mut().zip(md) {
             p.md = m;

@@ -2,6 +2,7 @@
 //! it cuts, the autodriller's feed and the drilling indicators. The model evaluates the law
 //! inside Newton and advances the rest once per committed step.
 
+use crate::Error;
 use crate::bit::{BitLaw, BitLoad, BitState, Cut, Feed, Steady};
 use crate::feed::Autodriller;
 use crate::indicators::{SpeedWindow, mechanical_specific_energy};
@@ -94,7 +95,7 @@ impl Drilling {
         spin: f64,
         wob_setpoint: f64,
         block_velocity: f64,
-    ) -> Result<Steady, String> {
+    ) -> Result<Steady, Error> {
         let law = &self.law;
         let wanted = match self.autodriller {
             Some(_) => Feed::Wob(wob_setpoint),
@@ -105,9 +106,9 @@ impl Drilling {
             .or_else(|| law.steady(Feed::Rop(block_velocity), spin, wob_setpoint))
             .or_else(|| law.steady(Feed::Wob(wob_setpoint), spin, wob_setpoint))
             .ok_or_else(|| {
-                format!(
+                Error::Start(format!(
                     "no steady drilling at block_velocity {block_velocity} m/s with the bit turning at {spin} rad/s"
-                )
+                ))
             })?;
         self.steady = Some(steady);
         Ok(steady)
@@ -179,11 +180,13 @@ impl Drilling {
     }
 
     /// Restores a saved [`DrillingState`] (checked for consistency) and checkpoints it.
-    pub fn restore(&mut self, s: &DrillingState) -> Result<(), String> {
+    pub fn restore(&mut self, s: &DrillingState) -> Result<(), Error> {
         s.cut.validate()?;
         s.speed.validate()?;
         if s.autodriller.is_some() != self.autodriller.is_some() {
-            return Err("saved state: the autodriller setting differs".into());
+            return Err(Error::State(
+                "saved state: the autodriller setting differs".into(),
+            ));
         }
         self.cut = s.cut.clone();
         self.load = s.load;

@@ -1,6 +1,8 @@
 //! Drilling indicators (docs/drilling.md, "Outputs"): the stick-slip index of the bit speed over
 //! a sliding window, and Teale's mechanical specific energy.
 
+use crate::Error;
+
 /// Bins the window is kept in: the window slides in steps of window/BINS.
 const BINS: usize = 200;
 /// The ROP below which the MSE is reported at this ROP (m/s, 1 mm/h): a bit that does not
@@ -65,10 +67,12 @@ impl SpeedWindow {
     }
 
     /// Checks a restored window's layout.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), Error> {
         let finite = self.bins.iter().flatten().all(|x| x.is_finite());
         if self.bins.len() != BINS || self.current >= BINS || !finite || self.window <= 0.0 {
-            return Err("saved state: the stick-slip window is damaged".into());
+            return Err(Error::State(
+                "saved state: the stick-slip window is damaged".into(),
+            ));
         }
         Ok(())
     }

@@ -15,6 +15,7 @@ pub mod config;
 pub mod constants;
 pub mod contact;
 pub mod drilling;
+pub mod error;
 pub mod feed;
 pub mod imbalance;
 pub mod indicators;
@@ -26,3 +27,5 @@ pub mod solver;
 pub mod string;
 pub mod system;
 pub mod well;
+
+pub use error::Error;

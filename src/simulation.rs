@@ -1,10 +1,11 @@
 //! The run: a [`Model`] with its HHT-α integrator, advanced by `step(h)` in internal sub-steps;
 //! its outputs, probes and saved state (docs/physics.md; the outputs: docs/fmi.md).
 
+use crate::Error;
 use crate::beam::MaterialPoint;
 use crate::config::{Scenario, StartKind};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
-use crate::solver::{self, Dynamics, Hht, HhtParams, StepError};
+use crate::solver::{self, Dynamics, Hht, HhtParams};
 use crate::system::{Inputs, Model, Origin};
 use crate::well::Vec3;
 
@@ -77,7 +78,7 @@ impl Simulation {
         v0: &[f64],
         params: HhtParams,
         internal_step: f64,
-    ) -> Result<Self, StepError> {
+    ) -> Result<Self, Error> {
         model.start_at(q0, v0);
         let hht = Hht::new(&mut model, 0.0, q0, v0, params)?;
         model.start_feed(model.hook_load(|i| hht.reaction(i)));
@@ -97,7 +98,7 @@ impl Simulation {
         q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         Simulation::start(StartKind::Steady, model, q, params, internal_step)
     }
 
@@ -109,13 +110,13 @@ impl Simulation {
         mut q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         let v = model.initial_state(how, &mut q)?;
-        Simulation::new(model, &q, &v, params, internal_step).map_err(|e| e.to_string())
+        Simulation::new(model, &q, &v, params, internal_step)
     }
 
     /// A scenario's run at the given inputs, started as the scenario's `start` says.
-    pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, String> {
+    pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, Error> {
         let (mut model, q) = Model::from_scenario(sc)?;
         model.set_inputs(inputs);
         let params = HhtParams {
@@ -147,14 +148,14 @@ impl Simulation {
     }
 
     /// Restores a saved run of the same model: stepping on repeats the original bit for bit.
-    pub fn restore(&mut self, s: &SavedState) -> Result<(), String> {
+    pub fn restore(&mut self, s: &SavedState) -> Result<(), Error> {
         let m = &mut self.model;
         if s.damping_q.len() != m.dofs() {
-            return Err(format!(
+            return Err(Error::State(format!(
                 "saved state is of a model with {} coordinates, this one has {}",
                 s.damping_q.len(),
                 m.dofs()
-            ));
+            )));
         }
         m.restore_contact(&s.contact_md, &s.contact, &s.contact_maxima)?;
         if m.damping_q() != s.damping_q {
@@ -167,12 +168,14 @@ impl Simulation {
             positions: s.starts.map(Vec3::from),
             md: s.start_md,
         });
-        self.hht.restore(&s.hht).map_err(|e| e.to_string())
+        self.hht.restore(&s.hht).map_err(Error::Step)
     }
 
     /// Advances by h with internal steps no longer than `internal_step`.
-    pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        self.hht.advance(&mut self.model, h, self.internal_step)
+    pub fn step(&mut self, h: f64) -> Result<(), Error> {
+        self.hht
+            .advance(&mut self.model, h, self.internal_step)
+            .map_err(Error::Step)
     }
 
     /// A probe on the material point of the string at measured depth `md` at the start.

@@ -10,6 +10,7 @@
 
 #![deny(missing_docs)]
 
+use crate::Error;
 use crate::beam::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, NODE_DOFS, SectionProps,
 };
@@ -88,14 +89,14 @@ impl DrillString {
         path: &WellPath,
         bit_md: f64,
         max_element_length: f64,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         if sections.is_empty() {
-            return Err("string: at least one section is needed".into());
+            return Err(Error::Mesh("string: at least one section is needed".into()));
         }
         if max_element_length.is_nan() || max_element_length <= 0.0 {
-            return Err(format!(
+            return Err(Error::Mesh(format!(
                 "mesh: max_element_length must be > 0, got {max_element_length}"
-            ));
+            )));
         }
         let total: f64 = sections.iter().map(|s| s.length).sum();
         let mut md = bit_md - total;

@@ -14,7 +14,7 @@ fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
 }
 
 fn error_of(text: &str) -> String {
-    Scenario::from_json(text, None).unwrap_err().0
+    Scenario::from_json(text, None).unwrap_err().to_string()
 }
 
 #[test]
@@ -145,11 +145,13 @@ fn ellipse_sections_and_csv_survey() {
     std::fs::write(dir.join("bad.csv"), "md,inc,azi\n0,0,0\n3000,x,35\n").unwrap();
     let bad = text.replace("well.csv", "bad.csv");
     std::fs::write(dir.join("bad.json"), bad).unwrap();
-    let e = Scenario::from_file(&dir.join("bad.json")).unwrap_err().0;
+    let e = Scenario::from_file(&dir.join("bad.json"))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("survey_csv line 3"), "{e}");
     let e = Scenario::from_file(&dir.join("missing.json"))
         .unwrap_err()
-        .0;
+        .to_string();
     assert!(e.contains("missing.json"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -202,7 +204,7 @@ fn defaults_and_ranges_are_the_parameters() {
     assert_eq!(f64::from(sc.bit.blades), constants::BLADES.start);
     let mut bad = sc.clone();
     bad.solver.internal_step = constants::INTERNAL_STEP.max * 2.0;
-    let e = bad.validate().unwrap_err().0;
+    let e = bad.validate().unwrap_err().to_string();
     assert!(
         e.contains("solver.internal_step") && e.contains("0.01"),
         "{e}"

@@ -3,10 +3,12 @@
 
 mod common;
 use common::*;
+use drillstring::Error;
 use drillstring::bit::PaperBit;
 use drillstring::contact::ContactParams;
+use drillstring::error::StepError;
 use drillstring::simulation::Simulation;
-use drillstring::solver::{HhtParams, StepError};
+use drillstring::solver::HhtParams;
 use drillstring::system::{Inputs, StringParams};
 use drillstring::well::{Hole, HoleSection, Shape};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -146,7 +148,7 @@ fn failing_step_is_halved_then_reported_with_state_kept() {
     sim.hht.params = params;
     let (t, q, v) = (sim.time(), sim.hht.q().to_vec(), sim.hht.v().to_vec());
     match sim.step(0.05) {
-        Err(StepError::NoConvergence { .. }) => {}
+        Err(Error::Step(StepError::NoConvergence { .. })) => {}
         other => panic!("expected a Newton failure, got {other:?}"),
     }
     assert_eq!(sim.time(), t);

@@ -24,6 +24,13 @@ pub use generated::{GUID, MODEL_IDENTIFIER, VARIABLES, vr};
 
 fmi2::export_fmi2!(Drillstring);
 
+/// A model error reaches the importer as an fmi2Error with the model's message.
+impl From<crate::Error> for Error {
+    fn from(e: crate::Error) -> Self {
+        Error::new(e.to_string())
+    }
+}
+
 /// The variable with value reference `vr`.
 pub fn variable(vr: u32) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.vr == vr)
@@ -83,7 +90,7 @@ impl Drillstring {
 
     /// Reads the scenario named by `config_file` (relative paths: the working directory, then
     /// the resources); an empty name is the resources' default.
-    fn load_config(&mut self, name: &str) -> Result<(), String> {
+    fn load_config(&mut self, name: &str) -> Result<(), Error> {
         if name.is_empty() {
             self.file = None;
         } else {
@@ -93,9 +100,10 @@ impl Drillstring {
             } else if let Some(r) = self.resources.as_ref().filter(|r| r.join(given).exists()) {
                 r.join(given)
             } else {
-                return Err(format!("config_file {name}: no such file"));
+                return Err(Error::new(format!("config_file {name}: no such file")));
             };
-            let sc = Scenario::from_file(&path).map_err(|e| format!("config_file: {e}"))?;
+            let sc =
+                Scenario::from_file(&path).map_err(|e| Error::new(format!("config_file: {e}")))?;
             self.file = Some(sc);
         }
         self.config_file = name.to_string();
@@ -103,7 +111,7 @@ impl Drillstring {
     }
 
     /// The scenario in effect: config_file's (or the resources' default) with the parameters set.
-    fn scenario(&self) -> Result<Scenario, String> {
+    fn scenario(&self) -> Result<Scenario, crate::Error> {
         let mut sc = self.file.as_ref().unwrap_or(&self.base).clone();
         for (v, value) in VARIABLES.iter().zip(&self.overrides) {
             if let Some(x) = *value {
@@ -113,7 +121,7 @@ impl Drillstring {
         if let Some(law) = self.bit_law {
             sc.bit.law = law;
         }
-        sc.validate().map_err(|e| e.0)?;
+        sc.validate()?;
         Ok(sc)
     }
 
@@ -149,7 +157,7 @@ impl fmi2::Model for Drillstring {
     fn instantiate(resources: Option<&Path>) -> Result<Drillstring, Error> {
         let default_file = resources.map(|r| r.join("default_scenario.json"));
         let base = match default_file.as_ref().filter(|f| f.exists()) {
-            Some(f) => Scenario::from_file(f).map_err(|e| Error::new(e.to_string()))?,
+            Some(f) => Scenario::from_file(f)?,
             None => Scenario::paper(),
         };
         Ok(Drillstring {
@@ -226,10 +234,10 @@ impl fmi2::Model for Drillstring {
                 // Read it now, so that a missing or invalid file is reported at this call.
                 if let Err(e) = self
                     .load_config(text)
-                    .and_then(|()| self.scenario().map(drop))
+                    .and_then(|()| self.scenario().map(drop).map_err(Error::from))
                 {
                     let _ = self.load_config("");
-                    return Err(Error::new(e));
+                    return Err(e);
                 }
                 self.sim = None;
             }

@@ -4,6 +4,7 @@
 //! in it (a state-dependent delay, by angle rather than by time), and the rate of penetration is
 //! the bottom's advance over the last revolution.
 
+use crate::Error;
 use std::f64::consts::TAU;
 
 /// Angle between records (rad): 512 per revolution.
@@ -154,7 +155,7 @@ impl Cut {
     }
 
     /// Checks a restored cut's layout and numbers.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), Error> {
         let finite = self
             .records
             .iter()
@@ -162,7 +163,9 @@ impl Cut {
             .chain(&self.now)
             .all(|x| x.is_finite());
         if self.records.len() != CAPACITY || self.head >= CAPACITY || !finite {
-            return Err("saved state: the bit's cut history is damaged".into());
+            return Err(Error::State(
+                "saved state: the bit's cut history is damaged".into(),
+            ));
         }
         Ok(())
     }

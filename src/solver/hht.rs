@@ -21,6 +21,7 @@
 //! matrix changes only when the level does, and communication points fall on step ends.
 
 use super::{ColumnRuns, Dynamics, SparseLu, StepEnd, Tangent};
+use crate::error::StepError;
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,37 +65,6 @@ impl HhtParams {
 impl Default for HhtParams {
     fn default() -> Self {
         HhtParams::with_alpha(crate::constants::HHT_ALPHA.start)
-    }
-}
-
-/// Why a step failed; the integrator state is that of the last good step.
-#[derive(Clone, Debug, PartialEq)]
-pub enum StepError {
-    /// Newton did not converge in the step from t (s) of length h (s).
-    NoConvergence {
-        /// Start of the step (s).
-        t: f64,
-        /// The step's length (s).
-        h: f64,
-    },
-    /// The residual was not finite at t (s).
-    NonFinite {
-        /// Time (s).
-        t: f64,
-    },
-    /// The linear solver failed (its message).
-    Linear(String),
-}
-
-impl std::fmt::Display for StepError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            StepError::NoConvergence { t, h } => {
-                write!(f, "Newton did not converge at t = {t} s with step {h} s")
-            }
-            StepError::NonFinite { t } => write!(f, "non-finite residual at t = {t} s"),
-            StepError::Linear(m) => f.write_str(m),
-        }
     }
 }
 

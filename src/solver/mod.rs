@@ -8,10 +8,11 @@ mod hht;
 mod linear;
 mod statics;
 
-pub use hht::{Hht, HhtParams, HhtState, IterationMatrix, StepError, StepMemory, StepStats};
+pub use hht::{Hht, HhtParams, HhtState, IterationMatrix, StepMemory, StepStats};
 use linear::ColumnRuns;
-pub use linear::{SparseLu, SparsePattern};
-pub use statics::{StaticsError, solve_statics};
+pub(crate) use linear::SparseLu;
+pub use linear::SparsePattern;
+pub use statics::solve_statics;
 
 /// Where and how to add the iteration matrix
 /// `c_acc ∂I/∂q̈ + c_vel ∂I/∂q̇ + c_pos ∂I/∂q + w (c_vel ∂F/∂q̇ + c_pos ∂F/∂q)` over the free rows and

@@ -4,19 +4,10 @@
 //! state.
 
 use super::{Dynamics, SparseLu, Tangent};
+use crate::Error;
 
 /// Largest change of any coordinate in one Newton iteration (m or rad).
 const MAX_STEP: f64 = 0.5;
-
-/// Why statics failed.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StaticsError(pub String);
-
-impl std::fmt::Display for StaticsError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
 
 /// Solves the equilibrium of `model` at time t moving with velocities `v` (no acceleration),
 /// starting from (and writing to) `q`. The external loads are ramped from 0 to 1; an increment
@@ -27,11 +18,11 @@ pub fn solve_statics(
     q: &mut [f64],
     v: &[f64],
     first_increment: f64,
-) -> Result<usize, StaticsError> {
+) -> Result<usize, Error> {
     let n = model.dofs();
     let ff = model.first_free();
     let pattern = model.pattern().clone();
-    let mut lu = SparseLu::new(&pattern).map_err(StaticsError)?;
+    let mut lu = SparseLu::new(&pattern).map_err(Error::Statics)?;
     let mut values = vec![0.0; pattern.nnz()];
     let zeros = vec![0.0; n];
     let mut inertia = vec![0.0; n];
@@ -99,7 +90,7 @@ pub fn solve_statics(
             inc /= 4.0;
             if inc < 1e-6 {
                 model.set_load_scale(1.0);
-                return Err(StaticsError(format!(
+                return Err(Error::Statics(format!(
                     "static equilibrium not found: load stepping stalled at {:.4} of the load",
                     lambda
                 )));

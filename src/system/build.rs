@@ -3,6 +3,7 @@
 //! (docs/scenario.md).
 
 use super::{GRAVITY, Model, StringParams};
+use crate::Error;
 use crate::bit::{BitLaw, DetournayBit, FormationBit, PaperBit};
 use crate::config::{BitLawKind, Scenario};
 use crate::contact::ContactParams;
@@ -12,13 +13,13 @@ use crate::well::{Hole, HoleSection, Shape, Station, WellPath};
 impl Model {
     /// The model of a scenario (string along the well, hole, contact, bit) and its stress-free
     /// reference coordinates.
-    pub fn from_scenario(sc: &Scenario) -> Result<(Model, Vec<f64>), String> {
+    pub fn from_scenario(sc: &Scenario) -> Result<(Model, Vec<f64>), Error> {
         let stations: Vec<Station> = sc
             .stations()
             .iter()
             .map(|s| Station::from_degrees(s.md, s.inc_deg, s.azi_deg))
             .collect();
-        let path = WellPath::from_survey(&stations).map_err(|e| e.to_string())?;
+        let path = WellPath::from_survey(&stations)?;
         let sections: Vec<SectionSpec> = sc
             .string
             .iter()

@@ -16,6 +16,7 @@ mod start;
 pub use loads::ReferenceKernels;
 pub use start::Origin;
 
+use crate::Error;
 use crate::beam::{ElementMatrix, NODE_DOFS};
 use crate::bit::{BitLaw, BitState};
 use crate::contact::{ContactParams, ContactState, WallContact};
@@ -316,7 +317,7 @@ impl Model {
         md: &[f64],
         states: &[ContactState],
         maxima: &[[f64; 3]],
-    ) -> Result<(), String> {
+    ) -> Result<(), Error> {
         if let Some(c) = self.contact.as_mut() {
             c.restore(md, states, maxima)?;
             c.relocate(&self.path);
@@ -325,11 +326,13 @@ impl Model {
     }
 
     /// Restores the drilling process of a saved run: both drilling, or neither.
-    pub fn restore_drilling(&mut self, saved: Option<&DrillingState>) -> Result<(), String> {
+    pub fn restore_drilling(&mut self, saved: Option<&DrillingState>) -> Result<(), Error> {
         match (self.drilling.as_mut(), saved) {
             (Some(d), Some(saved)) => d.restore(saved),
             (None, None) => Ok(()),
-            _ => Err("saved state: drilling and not drilling models differ".into()),
+            _ => Err(Error::State(
+                "saved state: drilling and not drilling models differ".into(),
+            )),
         }
     }
 }

@@ -4,6 +4,7 @@
 //! from.
 
 use super::Model;
+use crate::Error;
 use crate::beam::NODE_DOFS;
 use crate::config::StartKind;
 use crate::solver::{self, Dynamics};
@@ -29,7 +30,7 @@ impl Model {
     /// stretched by the soft-string tension of steady drilling so that the bit rests on bottom
     /// with the steady WOB, untwisted, every velocity zero; from t = 0 the top drive turns at
     /// its speed and the feed runs at the steady ROP.
-    pub fn initial_state(&mut self, how: StartKind, q: &mut [f64]) -> Result<Vec<f64>, String> {
+    pub fn initial_state(&mut self, how: StartKind, q: &mut [f64]) -> Result<Vec<f64>, Error> {
         self.steady_drilling()?;
         let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
         self.soft_string_guess(q);
@@ -49,7 +50,7 @@ impl Model {
                     c.params.ellipse_search = search;
                 }
                 self.steady_bit_load = false;
-                statics.map_err(|e| e.to_string())?;
+                statics?;
                 v
             }
             StartKind::Rest => {
@@ -104,7 +105,7 @@ impl Model {
 
     /// Steady drilling at the inputs (the autodriller's setpoint, or the block velocity): the
     /// string is fed at its ROP and statics balances its load.
-    fn steady_drilling(&mut self) -> Result<(), String> {
+    fn steady_drilling(&mut self) -> Result<(), Error> {
         let (spin, w0, vb) = (self.top.speed, self.wob_setpoint, self.block_velocity);
         if let Some(d) = self.drilling.as_mut() {
             self.top.feed = d.steady_at(spin, w0, vb)?.rop;

@@ -2,6 +2,7 @@
 //! gap between a pipe and the wall in a cross-section (docs/physics.md, "Contact with the wall").
 
 use super::{PathPoint, Vec3};
+use crate::Error;
 
 /// Cross-section shape of a hole section.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,6 +39,21 @@ pub enum EllipseSearch {
 /// Where a gauge section ends ([`Hole::with_gauge`]): the deepest measured depth a scenario has.
 const GAUGE_BOTTOM: f64 = 50_000.0;
 
+/// How far two hole sections may overlap (m): round-off in a scenario's depths, not a section.
+const OVERLAP_TOLERANCE: f64 = 1e-6;
+
+/// Checks that the section [top, bottom] `lower`, the one with the deeper top, does not overlap
+/// `upper` (by more than round-off).
+pub fn check_apart(upper: [f64; 2], lower: [f64; 2]) -> Result<(), Error> {
+    if lower[0] < upper[1] - OVERLAP_TOLERANCE {
+        return Err(Error::Well(format!(
+            "hole: sections [{}, {}] and [{}, {}] overlap",
+            upper[0], upper[1], lower[0], lower[1]
+        )));
+    }
+    Ok(())
+}
+
 /// One hole section between two measured depths.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HoleSection {
@@ -57,23 +73,18 @@ pub struct Hole {
 
 impl Hole {
     /// Sections must be non-overlapping; they are sorted by their top.
-    pub fn new(mut sections: Vec<HoleSection>) -> Result<Self, String> {
+    pub fn new(mut sections: Vec<HoleSection>) -> Result<Self, Error> {
         sections.sort_by(|a, b| a.top.total_cmp(&b.top));
         for (i, s) in sections.iter().enumerate() {
             if s.bottom.is_nan() || s.bottom <= s.top {
-                return Err(format!(
+                return Err(Error::Well(format!(
                     "hole[{i}]: bottom {} must be below top {}",
                     s.bottom, s.top
-                ));
+                )));
             }
         }
         for w in sections.windows(2) {
-            if w[1].top < w[0].bottom - 1e-9 {
-                return Err(format!(
-                    "hole: sections [{}, {}] and [{}, {}] overlap",
-                    w[0].top, w[0].bottom, w[1].top, w[1].bottom
-                ));
-            }
+            check_apart([w[0].top, w[0].bottom], [w[1].top, w[1].bottom])?;
         }
         Ok(Hole { sections })
     }
@@ -85,7 +96,7 @@ impl Hole {
 
     /// The hole with a gauge section: from `top` down, circular of `radius` (the bit's: the hole
     /// it has just cut and keeps cutting), the sections above clipped at `top`.
-    pub fn with_gauge(self, top: f64, radius: f64) -> Result<Self, String> {
+    pub fn with_gauge(self, top: f64, radius: f64) -> Result<Self, Error> {
         let mut sections: Vec<HoleSection> = self
             .sections
             .into_iter()

@@ -9,10 +9,11 @@ mod path;
 mod survey;
 
 pub use hole::{
-    EllipseSearch, Hole, HoleSection, Shape, WallGap, closest_point_on_ellipse, paper_closest_point,
+    EllipseSearch, Hole, HoleSection, Shape, WallGap, check_apart, closest_point_on_ellipse,
+    paper_closest_point,
 };
 pub use path::{PathPoint, WellPath};
-pub use survey::{Station, direction};
+pub use survey::{Station, check_station_order, direction};
 
 /// A 3-vector in the global frame: x north, y east, z true vertical depth (down).
 pub type Vec3 = nalgebra::Vector3<f64>;

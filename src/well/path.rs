@@ -1,7 +1,8 @@
 //! Minimum-curvature trajectory: each survey interval is a circular arc (or a straight line),
 //! carried with a rotation-minimizing (Bishop) frame so that no direction of the hole is singular.
 
-use super::{Station, Vec3, direction};
+use super::{Station, Vec3, check_station_order, direction};
+use crate::Error;
 
 /// Position and frame of the planned path at one measured depth.
 #[derive(Clone, Copy, Debug)]
@@ -96,16 +97,6 @@ fn rotate_about(v: &Vec3, b: &Vec3, s: f64, c: f64) -> Vec3 {
     v * c + b.cross(v) * s + b * (b.dot(v) * (1.0 - c))
 }
 
-/// Error in a survey.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SurveyError(pub String);
-
-impl std::fmt::Display for SurveyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
 /// The planned trajectory: minimum curvature between stations, straight beyond both ends
 /// (above the first station the string stands in the derrick; below the last it is extrapolated).
 #[derive(Clone, Debug)]
@@ -117,19 +108,12 @@ pub struct WellPath {
 
 impl WellPath {
     /// Builds the path from survey stations, the first at the origin (rig floor).
-    pub fn from_survey(stations: &[Station]) -> Result<Self, SurveyError> {
+    pub fn from_survey(stations: &[Station]) -> Result<Self, Error> {
         let Some(first) = stations.first() else {
-            return Err(SurveyError("survey: at least one station is needed".into()));
+            return Err(Error::Well("survey: at least one station is needed".into()));
         };
         for (i, w) in stations.windows(2).enumerate() {
-            if w[1].md.is_nan() || w[1].md <= w[0].md {
-                return Err(SurveyError(format!(
-                    "survey: station {} has md {} not greater than the previous {}",
-                    i + 1,
-                    w[1].md,
-                    w[0].md
-                )));
-            }
+            check_station_order(i + 1, w[0].md, w[1].md)?;
         }
         let t0 = direction(first.inc, first.azi);
         let (n1, n2) = initial_normals(&t0);

@@ -9,6 +9,8 @@
 //! - `start`: the start state, steady drilling or rest ([`Model::initial_state`]), and the
 //!   [`Origin`] the bit is measured from.
 
+#![deny(missing_docs)]
+
 mod build;
 mod loads;
 mod start;

@@ -210,11 +210,6 @@ impl Model {
         &self.string
     }
 
-    /// The string's gravity, buoyancy and damping constants.
-    pub fn params(&self) -> &StringParams {
-        &self.params
-    }
-
     /// The planned well path the string was meshed along.
     pub fn path(&self) -> &WellPath {
         &self.path

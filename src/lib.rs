@@ -15,6 +15,7 @@ pub mod config;
 pub mod constants;
 pub mod contact;
 pub mod drilling;
+pub mod error;
 pub mod feed;
 pub mod imbalance;
 pub mod indicators;
@@ -24,4 +25,7 @@ pub mod packed_floats;
 pub mod simulation;
 pub mod solver;
 pub mod string;
+pub mod system;
 pub mod well;
+
+pub use error::Error;

@@ -4,7 +4,7 @@
 use drillstring::adapter::VARIABLES;
 use drillstring::config::{BitLawKind, DEFAULT_SCENARIO, PARAMETER_KEYS, Scenario};
 use drillstring::constants;
-use drillstring::simulation::Model;
+use drillstring::system::Model;
 use fmi2::Causality;
 
 fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
@@ -14,7 +14,7 @@ fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
 }
 
 fn error_of(text: &str) -> String {
-    Scenario::from_json(text, None).unwrap_err().0
+    Scenario::from_json(text, None).unwrap_err().to_string()
 }
 
 #[test]
@@ -23,7 +23,7 @@ fn embedded_default_is_the_paper_string() {
     assert_eq!(sc.string.len(), 13);
     assert!((sc.string_length() - 6245.23).abs() < 1e-9);
     let (model, _) = Model::from_scenario(&sc).unwrap();
-    let (length, mass) = model.string.length_and_mass();
+    let (length, mass) = model.string().length_and_mass();
     assert!((length - 6245.23).abs() < 1e-9);
     // Table 1: about 2.59 MN in air.
     assert!(
@@ -32,10 +32,10 @@ fn embedded_default_is_the_paper_string() {
         mass * 9.80665
     );
     // Element breaks at every section boundary, none longer than 47.5 m.
-    assert!(model.string.elements.iter().all(|e| e.le <= 47.5 + 1e-9));
+    assert!(model.string().elements.iter().all(|e| e.le <= 47.5 + 1e-9));
     assert_eq!(
         model
-            .string
+            .string()
             .element_section
             .windows(2)
             .filter(|w| w[0] != w[1])
@@ -127,7 +127,7 @@ fn ellipse_sections_and_csv_survey() {
     assert_eq!(sc.stations().len(), 3);
     assert_eq!(sc.stations()[1].md, 3000.0);
     let (model, _) = Model::from_scenario(&sc).unwrap();
-    let hole = model.contact.as_ref().unwrap().hole();
+    let hole = model.contact().unwrap().hole();
     assert!(matches!(
         hole.section_at(6200.0).unwrap().shape,
         drillstring::well::Shape::Ellipse { orientation, .. } if (orientation - std::f64::consts::FRAC_PI_2).abs() < 1e-12
@@ -145,11 +145,13 @@ fn ellipse_sections_and_csv_survey() {
     std::fs::write(dir.join("bad.csv"), "md,inc,azi\n0,0,0\n3000,x,35\n").unwrap();
     let bad = text.replace("well.csv", "bad.csv");
     std::fs::write(dir.join("bad.json"), bad).unwrap();
-    let e = Scenario::from_file(&dir.join("bad.json")).unwrap_err().0;
+    let e = Scenario::from_file(&dir.join("bad.json"))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("survey_csv line 3"), "{e}");
     let e = Scenario::from_file(&dir.join("missing.json"))
         .unwrap_err()
-        .0;
+        .to_string();
     assert!(e.contains("missing.json"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -202,7 +204,7 @@ fn defaults_and_ranges_are_the_parameters() {
     assert_eq!(f64::from(sc.bit.blades), constants::BLADES.start);
     let mut bad = sc.clone();
     bad.solver.internal_step = constants::INTERNAL_STEP.max * 2.0;
-    let e = bad.validate().unwrap_err().0;
+    let e = bad.validate().unwrap_err().to_string();
     assert!(
         e.contains("solver.internal_step") && e.contains("0.01"),
         "{e}"

@@ -204,6 +204,11 @@ def metrics(out, case, option, realization, horizon):
          "run_horizon": float(r["horizon"])}
     f, a = spectrum(t, r["bit_axial_velocity"] * 1e3)
     m["axial_peak"], m["axial_peak_f"] = peak(f, a)
+    # The same over the run's second half, the settled state (a run passes through stick-slip
+    # into whirl or rattle, and the whole run's spectrum mixes them).
+    late = t >= 0.5 * horizon
+    f, a = spectrum(t[late], r["bit_axial_velocity"][late] * 1e3)
+    m["axial_late"], m["axial_late_f"] = peak(f, a)
     keep = t >= SKIP
     ax = r["bit_axial_velocity"][keep] * 1e3
     m["axial_half_pp"] = 0.5 * (ax.max() - ax.min())
@@ -317,6 +322,7 @@ def findings(mi, mii):
     extra = float(np.linalg.norm(mii["dev"] - mi["dev"]))
     return {
         "x3 axial peak": mii["axial_peak"] / mi["axial_peak"] >= 2.0,
+        "x3 axial peak, second half": mii["axial_late"] / mi["axial_late"] >= 2.0,
         "lower contact force below 5900 m": mii["force_max"] < mi["force_max"],
         "1.6 mm extra lateral deviation": 0.5 <= extra <= 5.0,
         "0.110 Hz spin peak only in the circle": mi["spin_011"] >= 2.0 * mii["spin_011"]
@@ -324,7 +330,7 @@ def findings(mi, mii):
     }
 
 
-FINDINGS = ["x3 axial peak", "lower contact force below 5900 m", "1.6 mm extra lateral deviation",
+FINDINGS = ["x3 axial peak", "x3 axial peak, second half", "lower contact force below 5900 m", "1.6 mm extra lateral deviation",
             "0.110 Hz spin peak only in the circle"]
 
 
@@ -337,6 +343,8 @@ def summary(lines, full, get, best, torsion, horizons):
         first = pair(full, 0)
         whole = fn(*first) if all(first) else None
         cut = spread([fn(*pair(get, k)) if all(pair(get, k)) else None for k in range(n)], fmt)
+        if horizons[0] == horizons[1]:
+            return cut
         return f"{'–' if whole is None else fmt.format(whole)} ({horizons[1]:g} s: {cut})"
 
     def robust(option, name):
@@ -354,6 +362,9 @@ def summary(lines, full, get, best, torsion, horizons):
         ("bit axial velocity, spectral peak, Case I (mm/s)", "4", lambda a, b: a["axial_peak"], None),
         ("the same, Case II (mm/s)", "12", lambda a, b: b["axial_peak"], None),
         ("ratio II/I", "3", lambda a, b: b["axial_peak"] / a["axial_peak"], "x3 axial peak"),
+        ("the same over the run's second half, Case I (mm/s)", "–", lambda a, b: a["axial_late"], None),
+        ("  Case II (mm/s)", "–", lambda a, b: b["axial_late"], None),
+        ("  ratio II/I", "3", lambda a, b: b["axial_late"] / a["axial_late"], "x3 axial peak, second half"),
         ("largest contact force below 5900 m, I / II (kN); ellipse lower?", "lower in II",
          lambda a, b: b["force_max"] - a["force_max"], "lower contact force below 5900 m"),
         ("extra lateral deviation of the bit, II − I (mm; 120–130 s, of a run shorter than 130 s its last 10 s)",
@@ -373,8 +384,10 @@ def summary(lines, full, get, best, torsion, horizons):
     best_name = OPTIONS[best][0] if best in OPTIONS else "–"
     lines += ["## Summary", "",
               f"First torsional mode of the string (transfer matrices, top fixed, bit free): {torsion[0]:.4f} Hz.",
-              f"Cells: r0 over {horizons[0]:g} s (over the first {horizons[1]:g} s: r0 [min–max over the "
-              "realizations r0–r2]); the contact row gives II − I (negative: lower in the ellipse).", "",
+              (f"Cells: r0 [min–max over the realizations r0–r2], over {horizons[0]:g} s"
+               if horizons[0] == horizons[1] else
+               f"Cells: r0 over {horizons[0]:g} s (over the first {horizons[1]:g} s: r0 [min–max over the "
+               "realizations r0–r2])") + "; the contact row gives II − I (negative: lower in the ellipse).", "",
               f"| quantity | paper | ours (default) | ours ({best_name}) | robust? (default; {best_name}) |",
               "|---|---|---|---|---|"]
     for label, paper, fn, name in rows:
@@ -430,6 +443,8 @@ def report(out, args):
     rows = [
         ("bit axial velocity: spectral peak (mm/s)", lambda m: m["axial_peak"], "{:.3g}"),
         ("  at (Hz)", lambda m: m["axial_peak_f"], "{:.3g}"),
+        ("the same over the run's second half (mm/s)", lambda m: m["axial_late"], "{:.3g}"),
+        ("  at (Hz)", lambda m: m["axial_late_f"], "{:.3g}"),
         ("bit axial velocity: half peak-to-peak (mm/s)", lambda m: m["axial_half_pp"], "{:.3g}"),
         ("bit speed: spectral peak (rpm)", lambda m: m["spin_peak"], "{:.3g}"),
         ("  at (Hz)", lambda m: m["spin_peak_f"], "{:.3g}"),

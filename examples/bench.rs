@@ -15,7 +15,7 @@
 
 use drillstring::config::Scenario;
 use drillstring::simulation::{Outputs, Simulation};
-use drillstring::system::{Inputs, ReferenceKernels};
+use drillstring::system::Inputs;
 use std::time::Instant;
 
 /// Outputs are compared every millisecond (also the communication step).
@@ -31,7 +31,7 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
     let t0 = Instant::now();
     let mut sim = Simulation::from_scenario(sc, &Inputs::default()).expect("steady start");
     if !contact {
-        sim.model.remove_contact();
+        sim.model_mut().remove_contact();
     }
     let start = t0.elapsed().as_secs_f64();
     let n = (horizon / SAMPLE).round() as usize;
@@ -39,11 +39,7 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
     let t0 = Instant::now();
     for _ in 0..n {
         if reference {
-            let h_max = sim.internal_step;
-            let mut model = ReferenceKernels::new(&mut sim.model);
-            sim.hht
-                .advance(&mut model, SAMPLE, h_max)
-                .map_err(drillstring::Error::Step)
+            sim.step_reference(SAMPLE)
         } else {
             sim.step(SAMPLE)
         }
@@ -51,8 +47,8 @@ fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool)
         samples.push(sim.outputs());
     }
     let wall = t0.elapsed().as_secs_f64();
-    let st = sim.hht.stats;
-    let s = &sim.model.string();
+    let st = sim.hht().stats;
+    let s = sim.model().string();
     println!(
         "[{label}] {} elements, {} unknowns ({} matrix entries), contact {}; steady start {start:.2} s",
         s.elements.len(),

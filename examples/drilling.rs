@@ -26,7 +26,7 @@ fn run(
     let mut out = Vec::new();
     for k in 1..=(horizon / dt).round() as usize {
         let t = sim.time();
-        sim.model.set_inputs(&at(t));
+        sim.model_mut().set_inputs(&at(t));
         sim.step(dt).expect("step");
         out.push((k as f64 * dt, sim.outputs()));
     }

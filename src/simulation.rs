@@ -6,7 +6,7 @@ use crate::beam::MaterialPoint;
 use crate::config::{Scenario, StartKind};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
 use crate::solver::{self, Dynamics, Hht, HhtParams};
-use crate::system::{Inputs, Model, Origin};
+use crate::system::{Inputs, Model, Origin, ReferenceKernels};
 use crate::well::Vec3;
 
 /// The observable state (docs/fmi.md, "Outputs"), SI.
@@ -64,10 +64,10 @@ pub struct Probe {
 
 /// The model with its integrator: the state advanced by `step(h)`.
 pub struct Simulation {
-    pub model: Model,
-    pub hht: Hht,
+    model: Model,
+    hht: Hht,
     /// Largest internal step (s).
-    pub internal_step: f64,
+    internal_step: f64,
 }
 
 impl Simulation {
@@ -178,6 +178,42 @@ impl Simulation {
             .map_err(Error::Step)
     }
 
+    /// Advances by h as [`Simulation::step`] does, with the model's unoptimised reference
+    /// kernels ([`ReferenceKernels`]): the benchmark's comparison.
+    pub fn step_reference(&mut self, h: f64) -> Result<(), Error> {
+        let mut model = ReferenceKernels::new(&mut self.model);
+        self.hht
+            .advance(&mut model, h, self.internal_step)
+            .map_err(Error::Step)
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The model, to change between steps (its inputs, or its contact taken away) or to evaluate
+    /// as a [`Dynamics`] at the committed state; the integrator's state stays as it is.
+    pub fn model_mut(&mut self) -> &mut Model {
+        &mut self.model
+    }
+
+    /// The integrator: the committed state, its statistics and its parameters.
+    pub fn hht(&self) -> &Hht {
+        &self.hht
+    }
+
+    /// The largest internal step (s).
+    pub fn internal_step(&self) -> f64 {
+        self.internal_step
+    }
+
+    /// Sets the integrator's parameters for the steps from now on.
+    pub fn set_hht_params(&mut self, params: HhtParams) {
+        self.hht.params = params;
+    }
+
+
     /// A probe on the material point of the string at measured depth `md` at the start.
     pub fn probe(&self, md: f64) -> Option<Probe> {
         let s = &self.model.string();
@@ -208,6 +244,7 @@ impl Simulation {
         ]
     }
 
+    /// The time of the committed state (s).
     pub fn time(&self) -> f64 {
         self.hht.time()
     }

@@ -32,7 +32,8 @@ fn run_every(
 ) -> Vec<(f64, Outputs)> {
     (1..=(horizon / dt).round() as usize)
         .map(|k| {
-            sim.model.set_inputs(&at(sim.time()));
+            let inputs = at(sim.time());
+            sim.model_mut().set_inputs(&inputs);
             sim.step(dt).unwrap();
             (k as f64 * dt, sim.outputs())
         })

@@ -72,7 +72,7 @@ fn natural_frequencies(path: &WellPath) {
     for k in 0..steps {
         sim.step(h).unwrap();
         if k % record_every == 0 {
-            let q = sim.hht.q();
+            let q = sim.hht().q();
             axial.push((node_position(q, tip) - top.position).dot(&top.tangent));
             torsion.push(q[7 * tip + 3]);
         }
@@ -146,7 +146,7 @@ fn undamped_trapezoidal_rule_conserves_energy() {
     }
     let mut sim = Simulation::new(model, &q, &v, HhtParams::with_alpha(0.0), 5e-4).unwrap();
     let energy = |sim: &Simulation| {
-        let (t, u, w) = sim.model.energies(sim.hht.q(), sim.hht.v());
+        let (t, u, w) = sim.model().energies(sim.hht().q(), sim.hht().v());
         (t + u + w, t)
     };
     let (e0, t0) = energy(&sim);

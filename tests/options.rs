@@ -172,7 +172,7 @@ const INCLINED: &str = r#"{
 fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
     let sc = Scenario::from_json(INCLINED, None).unwrap();
     let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
-    let m = &sim.model;
+    let m = sim.model();
     let nodes = m.string().nodes();
     let g_axis = Vec3::new(0.0, 0.0, GRAVITY);
     // Mid-string nodes, far from the clamp and the bit: the transverse part of gravity.
@@ -182,7 +182,7 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
         .map(|&i| m.path().at(m.string().node_md[i]))
         .collect();
     let lateral = |t: Vec3| g_axis - t * t.dot(&g_axis);
-    let (q0, v0, a0) = (sim.hht.q().to_vec(), sim.hht.v(), sim.hht.a());
+    let (q0, v0, a0) = (sim.hht().q().to_vec(), sim.hht().v(), sim.hht().a());
     assert!(v0[FIRST_FREE..].iter().all(|&x| x == 0.0), "at rest");
     for (&i, f) in mid.iter().zip(&frames) {
         let a = node_position(a0, i);
@@ -198,8 +198,8 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
     for _ in 0..8 {
         sim.step(t / 8.0).unwrap();
     }
-    let q = sim.hht.q();
-    let feed = sim.model.top().feed;
+    let q = sim.hht().q();
+    let feed = sim.model().top().feed;
     for (&i, f) in mid.iter().zip(&frames) {
         let moved = node_position(q, i) - node_position(&q0, i);
         let along = moved.dot(&f.tangent);
@@ -399,12 +399,12 @@ fn paper_search_runs_from_the_nearest_walls_equilibrium() {
     let mut sc = case2(0.0);
     sc.contact.ellipse_search = EllipseSearch::Paper;
     let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
-    let search = |sim: &Simulation| sim.model.contact().unwrap().params.ellipse_search;
+    let search = |sim: &Simulation| sim.model().contact().unwrap().params.ellipse_search;
     assert_eq!(search(&sim), EllipseSearch::Paper);
     sim.step(0.05).unwrap();
     // The same start as the nearest search's: the statics are the same problem.
     let mut nearest = Simulation::from_scenario(&case2(0.0), &Inputs::default()).unwrap();
-    assert_eq!(sim.model.origin().md, nearest.model.origin().md);
+    assert_eq!(sim.model().origin().md, nearest.model().origin().md);
     nearest.step(0.05).unwrap();
     assert_eq!(search(&nearest), EllipseSearch::Nearest);
 }

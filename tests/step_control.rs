@@ -38,7 +38,8 @@ fn bounce(t: f64) -> Inputs {
 fn run(sim: &mut Simulation, horizon: f64, dt: f64, at: fn(f64) -> Inputs) -> Vec<Outputs> {
     (0..(horizon / dt).round() as usize)
         .map(|_| {
-            sim.model.set_inputs(&at(sim.time()));
+            let inputs = at(sim.time());
+            sim.model_mut().set_inputs(&inputs);
             sim.step(dt).unwrap();
             sim.outputs()
         })
@@ -82,7 +83,7 @@ fn error_control_agrees_with_fine_fixed_steps() {
         );
         assert!(diff <= 0.01 * (hi - lo), "{name}: {diff} of {}", hi - lo);
     }
-    let (na, nb) = (a.hht.steps_taken(), b.hht.steps_taken());
+    let (na, nb) = (a.hht().steps_taken(), b.hht().steps_taken());
     eprintln!("steps: {na} error-controlled, {nb} fixed");
     assert!(na * 5 < nb);
 }
@@ -94,12 +95,12 @@ fn communication_points_are_hit_exactly() {
     let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
     let h = 3.7e-3;
     for _ in 0..50 {
-        let (t, steps) = (sim.time(), sim.hht.steps_taken());
+        let (t, steps) = (sim.time(), sim.hht().steps_taken());
         sim.step(h).unwrap();
         assert_eq!(sim.time(), t + h);
         // Three whole steps of 1 ms and the remaining 0.7 ms, while the level stays at 1 ms.
-        if sim.hht.next_step(1e-3) == 1e-3 {
-            assert_eq!(sim.hht.steps_taken() - steps, 4);
+        if sim.hht().next_step(1e-3) == 1e-3 {
+            assert_eq!(sim.hht().steps_taken() - steps, 4);
         }
     }
 }
@@ -116,23 +117,23 @@ fn step_shrinks_at_a_contact_impact() {
     let dt = 1e-2;
     for k in 0..500 {
         let t = k as f64 * dt;
-        let before = sim.hht.steps_taken();
-        sim.model.set_inputs(&bounce(t));
+        let before = sim.hht().steps_taken();
+        sim.model_mut().set_inputs(&bounce(t));
         sim.step(dt).unwrap();
-        let h = sim.hht.next_step(sim.internal_step);
+        let h = sim.hht().next_step(sim.internal_step());
         if t < 1.0 {
             smallest_before = smallest_before.min(h);
-            steps_drilling += sim.hht.steps_taken() - before;
+            steps_drilling += sim.hht().steps_taken() - before;
         } else if t > 3.5 {
             smallest_after = smallest_after.min(h);
         }
     }
-    let steps_bouncing = sim.hht.steps_taken() as f64 - 0.0;
+    let steps_bouncing = sim.hht().steps_taken() as f64 - 0.0;
     eprintln!(
         "smallest step drilling {smallest_before:e} s, after the landing {smallest_after:e} s; {steps_drilling} steps in the first second, {steps_bouncing} in all"
     );
     assert!(
-        smallest_after <= sim.internal_step / 8.0,
+        smallest_after <= sim.internal_step() / 8.0,
         "{smallest_after}"
     );
     assert!(smallest_before >= 4.0 * smallest_after);

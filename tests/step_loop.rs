@@ -41,7 +41,7 @@ static GLOBAL: Counting = Counting;
 
 /// A 1 km string on bottom in a 30° hole with an elliptical bottom section, lying on the wall,
 /// drilling at 6 rad/s and 1 cm/s.
-fn running_simulation(params: HhtParams) -> Simulation {
+fn running_simulation(params: HhtParams, internal_step: f64) -> Simulation {
     let path = straight_path(30.0, 10.0);
     let section = tube(0.1492, 0.1274, 1000.0, Some(36.9));
     let (model, q) = uniform_model(&path, section, 47.5, StringParams::default());
@@ -70,7 +70,7 @@ fn running_simulation(params: HhtParams) -> Simulation {
         wob_setpoint: 2e4,
         block_velocity: 0.01,
     });
-    Simulation::steady(model, q, params, 1e-4).unwrap()
+    Simulation::steady(model, q, params, internal_step).unwrap()
 }
 
 #[test]
@@ -90,20 +90,19 @@ fn error_controlled_step_loop_does_not_allocate() {
 }
 
 fn step_loop_allocates_nothing(params: HhtParams, internal_step: f64) {
-    let mut sim = running_simulation(params);
-    sim.internal_step = internal_step;
+    let mut sim = running_simulation(params, internal_step);
     // Warm up: the first factorizations size faer's numeric storage.
     for _ in 0..50 {
         sim.step(1e-4).unwrap();
     }
-    let before = sim.hht.stats;
+    let before = sim.hht().stats;
     COUNTING.with(|c| c.set(true));
     for k in 0..500 {
         // Three internal steps of 1e-4, or one of 5e-5 now and then (a new matrix).
         sim.step(if k % 100 == 99 { 5e-5 } else { 3e-4 }).unwrap();
     }
     COUNTING.with(|c| c.set(false));
-    let after = sim.hht.stats;
+    let after = sim.hht().stats;
     assert!(
         after.factorizations > before.factorizations,
         "a refactorization happened in the loop"
@@ -135,9 +134,9 @@ fn failing_step_is_halved_then_reported_with_state_kept() {
     let mut sim = Simulation::new(model, &q, &v, params, 0.05).unwrap();
     let t0 = sim.time();
     sim.step(0.05).unwrap();
-    eprintln!("{:?}", sim.hht.stats);
+    eprintln!("{:?}", sim.hht().stats);
     assert!(
-        sim.hht.stats.failed_steps > 0,
+        sim.hht().stats.failed_steps > 0,
         "the full step should have failed first"
     );
     assert!((sim.time() - (t0 + 0.05)).abs() < 1e-15);
@@ -145,15 +144,15 @@ fn failing_step_is_halved_then_reported_with_state_kept() {
     // No halving allowed and one iteration: the step fails and nothing changes.
     params.max_iterations = 1;
     params.max_halvings = 0;
-    sim.hht.params = params;
-    let (t, q, v) = (sim.time(), sim.hht.q().to_vec(), sim.hht.v().to_vec());
+    sim.set_hht_params(params);
+    let (t, q, v) = (sim.time(), sim.hht().q().to_vec(), sim.hht().v().to_vec());
     match sim.step(0.05) {
         Err(Error::Step(StepError::NoConvergence { .. })) => {}
         other => panic!("expected a Newton failure, got {other:?}"),
     }
     assert_eq!(sim.time(), t);
-    assert_eq!(sim.hht.q(), &q[..]);
-    assert_eq!(sim.hht.v(), &v[..]);
+    assert_eq!(sim.hht().q(), &q[..]);
+    assert_eq!(sim.hht().v(), &v[..]);
 }
 
 /// The forces the integrator commits, which the next step weighs by α, are the forces of the
@@ -163,22 +162,22 @@ fn failing_step_is_halved_then_reported_with_state_kept() {
 #[test]
 fn committed_forces_are_those_of_the_committed_state() {
     use drillstring::solver::Dynamics;
-    let mut sim = running_simulation(HhtParams::default());
+    let mut sim = running_simulation(HhtParams::default(), 1e-4);
     for _ in 0..300 {
         sim.step(1e-4).unwrap();
     }
     let (q, v, a) = (
-        sim.hht.q().to_vec(),
-        sim.hht.v().to_vec(),
-        sim.hht.a().to_vec(),
+        sim.hht().q().to_vec(),
+        sim.hht().v().to_vec(),
+        sim.hht().a().to_vec(),
     );
     let n = q.len();
     let (mut inertia, mut forces) = (vec![0.0; n], vec![0.0; n]);
     let t = sim.time();
-    sim.model
+    sim.model_mut()
         .evaluate(t, &q, &v, &a, &mut inertia, &mut forces, None);
-    let ff = sim.model.first_free();
-    let committed = sim.hht.forces();
+    let ff = sim.model().first_free();
+    let committed = sim.hht().forces();
     let largest = forces[ff..].iter().fold(0.0_f64, |m, f| m.max(f.abs()));
     let err = (ff..n)
         .map(|i| (forces[i] - committed[i]).abs())
@@ -192,9 +191,9 @@ fn committed_forces_are_those_of_the_committed_state() {
 /// times slower than the integrator), and refreshed when the step really changes.
 #[test]
 fn step_sizes_differing_by_round_off_keep_the_factorization() {
-    let mut sim = running_simulation(HhtParams::default());
+    let mut sim = running_simulation(HhtParams::default(), 1e-4);
     sim.step(2e-3).unwrap();
-    let before = sim.hht.stats.factorizations;
+    let before = sim.hht().stats.factorizations;
     let mut t = 2e-3_f64;
     for k in 2..=50 {
         let next = k as f64 * 2e-3;
@@ -202,9 +201,9 @@ fn step_sizes_differing_by_round_off_keep_the_factorization() {
         t = next;
     }
     assert_eq!(
-        sim.hht.stats.factorizations, before,
+        sim.hht().stats.factorizations, before,
         "refactored on round-off"
     );
     sim.step(5e-5).unwrap(); // an internal step of 5e-5 instead of 1e-4: a new matrix
-    assert!(sim.hht.stats.factorizations > before);
+    assert!(sim.hht().stats.factorizations > before);
 }

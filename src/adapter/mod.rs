@@ -207,7 +207,7 @@ impl fmi2::Model for Drillstring {
             // Inputs change the steady start: build it again when asked.
             self.sim = None;
         } else if let Some(sim) = self.sim.as_mut() {
-            sim.model.set_inputs(&self.inputs);
+            sim.model_mut().set_inputs(&self.inputs);
         }
         Ok(())
     }
@@ -258,7 +258,7 @@ impl fmi2::Model for Drillstring {
             .sim
             .as_mut()
             .ok_or_else(|| Error::new("no simulation (initialization failed)"))?;
-        sim.model.set_inputs(&self.inputs);
+        sim.model_mut().set_inputs(&self.inputs);
         sim.step(h).map_err(|e| {
             Error::discard(format!(
                 "step from {t} s by {h} s failed ({e}); the state at {t} s is kept"
@@ -272,7 +272,7 @@ impl fmi2::Model for Drillstring {
         if self.profile_file.is_empty() {
             return Ok(());
         }
-        let contact = self.sim.as_ref().and_then(|s| s.model.contact());
+        let contact = self.sim.as_ref().and_then(|s| s.model().contact());
         outputs::write_profile(&self.profile_file, contact)
             .map_err(|e| Error::new(format!("profile_file {}: {e}", self.profile_file)))
     }

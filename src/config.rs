@@ -8,6 +8,8 @@
 //! (docs/fmi.md, "Parameters and the scenario file"). They stay fields of [`Scenario`] for the
 //! Rust API, with the parameters' defaults and ranges ([`crate::constants`]).
 
+#![deny(missing_docs)]
+
 use crate::Error;
 use crate::constants::{self as c, Constant};
 use crate::contact::ContactParams;
@@ -22,88 +24,130 @@ pub const DEFAULT_SCENARIO: &str = include_str!("../resources/default_scenario.j
 
 /// A scenario: the string, the well, the hole, the material and the mesh; and, for the Rust API,
 /// the model constants, with the FMI parameters' defaults (the FMU sets them from the parameters).
+///
+/// Each field is the scenario key of its name (docs/scenario.md). The range of a scenario key
+/// is checked by [`Scenario::validate`] and tabled in docs/scenario.md; the default and range of
+/// a model constant are its FMI parameter's ([`crate::constants`], named on each field).
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Free text: what the scenario is and what it assumes.
     #[serde(default)]
     pub description: String,
+    /// The string sections, top to bit (the bit is the last); at least one.
     pub string: Vec<StringEntry>,
+    /// The survey stations, joined by minimum curvature; this or `survey_csv`, not both.
     #[serde(default)]
     pub survey: Option<Vec<SurveyEntry>>,
-    /// A CSV file of stations (md, inc, azi in degrees), relative to the scenario file.
+    /// A CSV file of stations (md, inc, azi in degrees), relative to the scenario file;
+    /// [`Scenario::from_json`] reads it into `survey`.
     #[serde(default)]
     pub survey_csv: Option<String>,
+    /// The hole sections: not overlapping, covering the string from its top (or the rig floor)
+    /// to the bit; at least one.
     pub hole: Vec<HoleEntry>,
+    /// Measured depth of the bit (m); the string hangs above it.
     pub bit_depth: f64,
     /// The bottom `gauge_length` metres above the bit, and the hole below it, are circular at
-    /// the bit's diameter: the hole the bit has just cut (m; 0: the sections as given).
+    /// the bit's diameter: the hole the bit has just cut (m; 0: the sections as given; at most
+    /// `bit_depth`).
     #[serde(default)]
     pub gauge_length: f64,
     /// How the run starts: in steady drilling, or released at rest.
     #[serde(default)]
     pub start: StartKind,
+    /// The pipe material.
     #[serde(default)]
     pub material: MaterialEntry,
+    /// Wall contact: the Hertz law's constants and the contact points.
     #[serde(default)]
     pub contact: ContactEntry,
+    /// Wall friction.
     #[serde(default)]
     pub friction: FrictionEntry,
+    /// Rayleigh damping of the string.
     #[serde(default)]
     pub damping: DampingEntry,
+    /// The bit–rock law and its constants.
     #[serde(default)]
     pub bit: BitEntry,
+    /// The feed at the top of the string and the stick-slip window.
     #[serde(default)]
     pub feed: FeedEntry,
+    /// The HHT-α integrator's step and tolerances.
     #[serde(default)]
     pub solver: SolverEntry,
+    /// The mesh of the string.
     #[serde(default)]
     pub mesh: MeshEntry,
+    /// The drilling fluid.
     #[serde(default)]
     pub mud: MudEntry,
 }
 
-/// One string section, top to bit.
+/// One string section, top to bit: the key `string[i]`. The stiffnesses always come from `od`,
+/// `id` and the material; the mass and inertia per length may be given separately.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct StringEntry {
+    /// A label.
     #[serde(default)]
     pub name: String,
+    /// Outer diameter (m).
     pub od: f64,
+    /// Inner diameter (m; 0: a solid part; less than `od`).
     #[serde(default)]
     pub id: f64,
+    /// Length (m).
     pub length: f64,
+    /// Mass per length ρA (kg/m); `None`: from `od`, `id` and `material.density`.
     #[serde(default)]
     pub mass_per_length: Option<f64>,
+    /// Polar mass moment of inertia per length ρJ_p (kg·m); `None`: from `od`, `id` and
+    /// `material.density`.
     #[serde(default)]
     pub inertia_per_length: Option<f64>,
-    /// Distance of the section's mass centre from its axis (m): a mass imbalance.
+    /// Distance of the section's mass centre from its axis (m): a mass imbalance (at most
+    /// `od`/2; docs/physics.md, "Mass imbalance").
     #[serde(default)]
     pub eccentricity: f64,
 }
 
+/// A survey station: the key `survey[i]`, or a line of `survey_csv`.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SurveyEntry {
+    /// Measured depth (m): 0 (the rig floor) at the first station, then strictly increasing.
     pub md: f64,
+    /// Inclination from vertical (°).
     pub inc_deg: f64,
+    /// Azimuth from north towards east (°).
     pub azi_deg: f64,
 }
 
-/// A hole section: a circle (`diameter`) or an ellipse (`major`, `minor`, `orientation_deg`).
+/// A hole section: a circle (`diameter`) or an ellipse (`major`, `minor`, `orientation_deg`),
+/// the key `hole[i]`.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct HoleEntry {
+    /// A label.
     #[serde(default)]
     pub name: String,
+    /// Measured depth of the section's upper end (m).
     pub top: f64,
+    /// Measured depth of the section's lower end (m; below `top`).
     pub bottom: f64,
+    /// A circular section's diameter (m); give it, or `major` and `minor`.
     #[serde(default)]
     pub diameter: Option<f64>,
+    /// An elliptical section's major diameter (m; at least `minor`).
     #[serde(default)]
     pub major: Option<f64>,
+    /// An elliptical section's minor diameter (m).
     #[serde(default)]
     pub minor: Option<f64>,
+    /// The ellipse's major axis, from the path frame's first normal N1 towards N2 (°; `None`:
+    /// 0); ellipses only.
     #[serde(default)]
     pub orientation_deg: Option<f64>,
 }
@@ -121,37 +165,51 @@ macro_rules! block {
 }
 
 block!(
-    /// Pipe material (steel as in the paper).
+    /// Pipe material (steel as in the paper): the key `material`.
     MaterialEntry {
+        /// Young's modulus E (Pa).
         youngs_modulus: f64 = Material::default().youngs_modulus,
+        /// Poisson's ratio ν (1); the shear modulus is G = E/(2(1 + ν)).
         poisson_ratio: f64 = Material::default().poisson_ratio,
+        /// Density ρ (kg/m³), for the mass and inertia of sections that do not give theirs.
         density: f64 = Material::default().density,
     }
 );
 block!(
-    /// Hertz contact with the wall (paper values).
+    /// Hertz contact with the wall, F = k δ^e + (c + c_HC δ^e) δ̇ (docs/physics.md, "Contact with
+    /// the wall"): the key `contact`.
     ContactEntry {
+        /// Contact stiffness k (N/m^e); the parameter [`contact_stiffness`](c::CONTACT_STIFFNESS).
         stiffness: f64 = c::CONTACT_STIFFNESS.start,
+        /// Contact exponent e (1); the parameter [`contact_exponent`](c::CONTACT_EXPONENT).
         exponent: f64 = c::CONTACT_EXPONENT.start,
+        /// Contact damping c (N·s/m); the parameter [`contact_damping`](c::CONTACT_DAMPING).
         damping: f64 = c::CONTACT_DAMPING.start,
+        /// Hunt–Crossley damping c_HC (N·s/m^(e+1); 0: the paper's law); the parameter
+        /// [`contact_hc_damping`](c::CONTACT_HC_DAMPING).
         hc_damping: f64 = c::CONTACT_HC_DAMPING.start,
-        /// Contact points per element (evenly spaced, lower node included).
+        /// Contact points per element (evenly spaced, lower node included; a scenario key).
         points_per_element: usize = ContactParams::DEFAULT_POINTS_PER_ELEMENT,
         /// How an elliptical wall's nearest point is found: ours, or the paper's (comparison).
         ellipse_search: EllipseSearch = EllipseSearch::Nearest,
     }
 );
 block!(
-    /// Coulomb friction, smoothed with tanh(|v|/slip_velocity).
+    /// Coulomb friction, smoothed with tanh(|v|/slip_velocity): the key `friction`.
     FrictionEntry {
+        /// Coulomb coefficient μ between pipe and wall (1); the parameter
+        /// [`friction_coefficient`](c::FRICTION_COEFFICIENT).
         coefficient: f64 = c::FRICTION_COEFFICIENT.start,
+        /// Slip velocity v_ε of the tanh regularization (m/s; a scenario key).
         slip_velocity: f64 = ContactParams::DEFAULT_SLIP_VELOCITY,
     }
 );
 block!(
-    /// Rayleigh damping α_m M + β_k K.
+    /// Rayleigh damping α_m M + β_k K (Eq. 13): the key `damping`.
     DampingEntry {
+        /// Mass-proportional α_m (1/s); the parameter [`rayleigh_alpha`](c::RAYLEIGH_ALPHA).
         rayleigh_alpha: f64 = c::RAYLEIGH_ALPHA.start,
+        /// Stiffness-proportional β_k (s); the parameter [`rayleigh_beta`](c::RAYLEIGH_BETA).
         rayleigh_beta: f64 = c::RAYLEIGH_BETA.start,
     }
 );
@@ -171,9 +229,12 @@ pub enum StartKind {
 #[derive(Clone, Copy, Debug, Default, Deserialize, serde::Serialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
 pub enum BitLawKind {
+    /// Khulief's formation spring, the hole bottom advanced by a drillability law.
     #[default]
     Formation,
+    /// Detournay's depth-of-cut law with the delay of one blade pass.
     Detournay,
+    /// The paper's formula read literally as a prescribed force (for comparison).
     Prescribed,
 }
 
@@ -194,38 +255,63 @@ impl BitLawKind {
         }
     }
 
+    /// The law's name, one of [`BitLawKind::NAMES`].
     pub fn name(self) -> &'static str {
         Self::NAMES[self as usize]
     }
 }
 
 block!(
-    /// The bit law and its constants (docs/drilling.md).
+    /// The bit law and its constants (docs/drilling.md): the key `bit`.
     BitEntry {
+        /// Which bit–rock law; the parameter `bit_law`.
         law: BitLawKind = BitLawKind::Formation,
+        /// Formation contact stiffness k_f (N/m); the parameter [`bit_kf`](c::BIT_KF).
         kf: f64 = c::BIT_KF.start,
+        /// Formation undulation amplitude x0 (m); the parameter [`bit_x0`](c::BIT_X0).
         x0: f64 = c::BIT_X0.start,
+        /// Torque coefficient μ_k (m); the parameter [`bit_mu`](c::BIT_MU).
         mu: f64 = c::BIT_MU.start,
+        /// α1 of the bit torque law (s/rad); the parameter [`bit_alpha1`](c::BIT_ALPHA1).
         alpha1: f64 = c::BIT_ALPHA1.start,
+        /// α2 of the bit torque law (s²/rad²); the parameter [`bit_alpha2`](c::BIT_ALPHA2).
         alpha2: f64 = c::BIT_ALPHA2.start,
-        /// Formation law: depth cut per revolution per newton of WOB (m/N).
+        /// Formation law: depth cut per revolution per newton of WOB (m/N); the parameter
+        /// [`formation_drillability`](c::FORMATION_DRILLABILITY).
         drillability: f64 = c::FORMATION_DRILLABILITY.start,
+        /// Detournay: intrinsic specific energy of the rock ε (Pa); the parameter
+        /// [`rock_specific_energy`](c::ROCK_SPECIFIC_ENERGY).
         rock_specific_energy: f64 = c::ROCK_SPECIFIC_ENERGY.start,
+        /// Detournay: ratio ζ of the cutting force's axial to tangential component (1); the
+        /// parameter [`cutting_force_ratio`](c::CUTTING_FORCE_RATIO).
         cutting_force_ratio: f64 = c::CUTTING_FORCE_RATIO.start,
+        /// Detournay: contact stress σ at the cutters' wearflats (Pa); the parameter
+        /// [`contact_stress`](c::CONTACT_STRESS).
         contact_stress: f64 = c::CONTACT_STRESS.start,
+        /// Detournay: total wearflat length l (m); the parameter [`wear_length`](c::WEAR_LENGTH).
         wear_length: f64 = c::WEAR_LENGTH.start,
+        /// Detournay: friction coefficient μ at the wearflats (1); the parameter
+        /// [`wear_friction`](c::WEAR_FRICTION).
         wear_friction: f64 = c::WEAR_FRICTION.start,
+        /// Detournay: bit geometry factor γ (1); the parameter [`bit_geometry`](c::BIT_GEOMETRY).
         bit_geometry: f64 = c::BIT_GEOMETRY.start,
+        /// Detournay: number of blades n, the delay being one blade pass (2π/n of rotation);
+        /// the parameter [`blades`](c::BLADES).
         blades: u32 = c::BLADES.start as u32,
     }
 );
 block!(
-    /// The feed at the top of the string and the stick-slip window (docs/drilling.md).
+    /// The feed at the top of the string and the stick-slip window (docs/drilling.md): the key
+    /// `feed`.
     FeedEntry {
         /// An autodriller holds the WOB setpoint; false: the block velocity input is the feed.
+        /// The parameter [`autodriller`](c::AUTODRILLER).
         autodriller: bool = c::AUTODRILLER.start != 0.0,
+        /// The autodriller's largest block velocity (m/s); the parameter
+        /// [`max_block_velocity`](c::MAX_BLOCK_VELOCITY).
         max_block_velocity: f64 = c::MAX_BLOCK_VELOCITY.start,
-        /// Length of the window the stick-slip index is taken over (s).
+        /// Length of the window the stick-slip index is taken over (s); the parameter
+        /// [`ssi_window`](c::SSI_WINDOW).
         ssi_window: f64 = c::SSI_WINDOW.start,
     }
 );
@@ -233,19 +319,33 @@ block!(
     /// HHT-α integration: `internal_step` is the fixed step, or the largest one when
     /// `step_tolerance` > 0 switches on error control (docs/numerics.md).
     SolverEntry {
+        /// The fixed step, or the largest with error control (s); the parameter
+        /// [`internal_step`](c::INTERNAL_STEP).
         internal_step: f64 = c::INTERNAL_STEP.start,
+        /// HHT-α's numerical damping α (1); the parameter [`hht_alpha`](c::HHT_ALPHA).
         hht_alpha: f64 = c::HHT_ALPHA.start,
+        /// Newton tolerance, relative to the step's change of the coordinates (1; a scenario
+        /// key).
         tolerance: f64 = HhtParams::default().tol,
+        /// Local velocity error tolerance per step (m/s or rad/s; 0: fixed steps); the
+        /// parameter [`step_tolerance`](c::STEP_TOLERANCE).
         step_tolerance: f64 = c::STEP_TOLERANCE.start,
     }
 );
 block!(
-    /// Meshing.
-    MeshEntry { max_element_length: f64 = 47.5 }
+    /// Meshing: the key `mesh`.
+    MeshEntry {
+        /// Longest element (m); every section boundary is also an element boundary.
+        max_element_length: f64 = 47.5,
+    }
 );
 block!(
-    /// Drilling fluid (0: none, as in the paper).
-    MudEntry { density: f64 = c::MUD_DENSITY.start }
+    /// Drilling fluid (0: none, as in the paper): the key `mud`.
+    MudEntry {
+        /// Fluid density for buoyancy (kg/m³; 0: none); the parameter
+        /// [`mud_density`](c::MUD_DENSITY).
+        density: f64 = c::MUD_DENSITY.start,
+    }
 );
 
 /// The model constants that are FMI parameters, as scenario keys with their parameter. A

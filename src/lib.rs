@@ -10,7 +10,6 @@ pub mod adapter;
 pub mod autodiff;
 pub mod beam;
 pub mod bit;
-#[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod config;
 pub mod constants;
 pub mod contact;
@@ -21,7 +20,6 @@ pub mod imbalance;
 pub mod indicators;
 pub mod lanes;
 pub mod packed_floats;
-#[allow(missing_docs)] // not yet documented item by item (docs/architecture.md has its idea)
 pub mod simulation;
 pub mod solver;
 pub mod string;

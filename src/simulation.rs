@@ -1,6 +1,8 @@
 //! The run: a [`Model`] with its HHT-α integrator, advanced by `step(h)` in internal sub-steps;
 //! its outputs, probes and saved state (docs/physics.md; the outputs: docs/fmi.md).
 
+#![deny(missing_docs)]
+
 use crate::Error;
 use crate::beam::MaterialPoint;
 use crate::config::{Scenario, StartKind};
@@ -9,22 +11,36 @@ use crate::solver::{self, Dynamics, Hht, HhtParams};
 use crate::system::{Inputs, Model, Origin, ReferenceKernels};
 use crate::well::Vec3;
 
-/// The observable state (docs/fmi.md, "Outputs"), SI.
+/// The observable state (docs/fmi.md, "Outputs"), SI: the FMI outputs of the same names.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
+    /// Measured depth of the bit (m): its centre projected on the planned path.
     pub bit_depth: f64,
+    /// Bit velocity along the hole axis, positive down (m/s).
     pub bit_axial_velocity: f64,
+    /// Bit rotation about its axis since the start (rad).
     pub bit_rotation_angle: f64,
+    /// Bit spin rate (rad/s).
     pub bit_angular_velocity: f64,
+    /// Bit centre position north of the rig floor (m).
     pub bit_north: f64,
+    /// Bit centre position east of the rig floor (m).
     pub bit_east: f64,
+    /// Bit centre true vertical depth below the rig floor (m).
     pub bit_tvd: f64,
+    /// Bit–rock axial force, the weight on bit (N; 0 off bottom).
     pub weight_on_bit: f64,
+    /// Bit–rock torque (N·m; 0 off bottom).
     pub torque_on_bit: f64,
+    /// Torque the top drive applies: the reaction of the prescribed top spin (N·m).
     pub surface_torque: f64,
+    /// Axial force the hook carries (N).
     pub hook_load: f64,
+    /// Largest wall contact force along the string at the committed state (N).
     pub max_contact_force: f64,
+    /// Largest wall friction force along the string at the committed state (N).
     pub max_friction_force: f64,
+    /// Largest penetration of the pipe into the wall along the string at the committed state (m).
     pub max_penetration: f64,
     /// Measured depth of the hole bottom (m).
     pub hole_depth: f64,
@@ -32,23 +48,39 @@ pub struct Outputs {
     pub feed_velocity: f64,
     /// Internal integrator steps since the start.
     pub steps_taken: f64,
+    /// The drilling indicators: ROP, depth of cut, MSE, stick-slip index, bit on bottom
+    /// (docs/drilling.md).
     pub drilling: DrillingOutputs,
 }
 
-/// Everything a run's future depends on, for FMU state save/restore and serialization.
+/// Everything a run's future depends on, for FMU state save/restore and serialization. The
+/// field order and names are the serialized layout (serde), kept as they are.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SavedState {
+    /// The integrator's committed state: time, coordinates, velocities, accelerations, inertia
+    /// and forces, the iteration matrix and the step controller's memory.
     pub hht: solver::HhtState,
+    /// The inputs the run was last stepped with.
     pub inputs: Inputs,
+    /// The bit's rotation angle at the start (rad), the zero of `bit_rotation_angle`.
     pub bit_angle0: f64,
+    /// The top and the bit node's positions at the start (m; north, east, true vertical depth).
     pub starts: [[f64; 3]; 2],
+    /// Measured depth of the bit at the start (m).
     pub start_md: f64,
+    /// The hole bottom cut so far, the bit's load, the autodriller and the stick-slip window;
+    /// `None` without a bit.
     pub drilling: Option<DrillingState>,
+    /// The configuration the Rayleigh damping was frozen at (the model's coordinates).
     #[serde(with = "crate::packed_floats")]
     pub damping_q: Vec<f64>,
+    /// Each contact point's tracked measured depth (m); empty without contact.
     #[serde(with = "crate::packed_floats")]
     pub contact_md: Vec<f64>,
+    /// Each contact point's state at the committed step; empty without contact.
     pub contact: Vec<crate::contact::ContactState>,
+    /// Each contact point's largest normal force (N), friction force (N) and penetration (m) so
+    /// far, for `profile_file`; empty without contact.
     #[serde(with = "crate::packed_floats::arrays")]
     pub contact_maxima: Vec<[f64; 3]>,
 }
@@ -212,7 +244,6 @@ impl Simulation {
     pub fn set_hht_params(&mut self, params: HhtParams) {
         self.hht.params = params;
     }
-
 
     /// A probe on the material point of the string at measured depth `md` at the start.
     pub fn probe(&self, md: f64) -> Option<Probe> {

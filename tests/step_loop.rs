@@ -201,7 +201,8 @@ fn step_sizes_differing_by_round_off_keep_the_factorization() {
         t = next;
     }
     assert_eq!(
-        sim.hht().stats.factorizations, before,
+        sim.hht().stats.factorizations,
+        before,
         "refactored on round-off"
     );
     sim.step(5e-5).unwrap(); // an internal step of 5e-5 instead of 1e-4: a new matrix

@@ -179,6 +179,12 @@ def path_tangent(sc, md):
     return np.array([np.sin(inc) * np.cos(azi), np.sin(inc) * np.sin(azi), np.cos(inc)])
 
 
+def failed_at(out, case, option, realization=0):
+    """The time a run ended with an error (its last output), or None if it did not."""
+    path = out / "runs" / f"{key(case, option, realization)}_failed.npz"
+    return float(np.load(path)["time"][-1]) if path.exists() else None
+
+
 def load(out, case, option, realization, horizon):
     """A run's outputs up to `horizon` (None if it has not run that long)."""
     path = out / "runs" / f"{key(case, option, realization)}.npz"
@@ -388,12 +394,16 @@ def summary(lines, full, get, best, torsion, horizons):
                if horizons[0] == horizons[1] else
                f"Cells: r0 over {horizons[0]:g} s (over the first {horizons[1]:g} s: r0 [min–max over the "
                "realizations r0–r2])") + "; the contact row gives II − I (negative: lower in the ellipse).", "",
-              f"| quantity | paper | ours (default) | ours ({best_name}) | robust? (default; {best_name}) |",
-              "|---|---|---|---|---|"]
+              (f"| quantity | paper | ours (default) | ours ({best_name}) | robust? (default; {best_name}) |"
+               if best else "| quantity | paper | ours (default) | robust? |"),
+              "|---|---|---|---|---|" if best else "|---|---|---|---|"]
     for label, paper, fn, name in rows:
-        rob = "" if name is None else f"{robust('default', name)}; {robust(best, name) if best else '–'}"
-        lines.append(f"| {label} | {paper} | {cell('default', fn)} | "
-                     f"{cell(best, fn) if best else '–'} | {rob} |")
+        if not best:
+            rob = "" if name is None else robust("default", name)
+            lines.append(f"| {label} | {paper} | {cell('default', fn)} | {rob} |")
+            continue
+        rob = "" if name is None else f"{robust('default', name)}; {robust(best, name)}"
+        lines.append(f"| {label} | {paper} | {cell('default', fn)} | {cell(best, fn)} | {rob} |")
     lines.append("")
 
 
@@ -494,7 +504,10 @@ def report(out, args):
     for option, (what, _, _) in OPTIONS.items():
         mi, mii = get("I", option), get("II", option)
         if mi is None or mii is None:
-            lines.append(f"| {what} | – | – | – | – | – | – | not run |")
+            ended = [failed_at(out, c, option) for c in ("I", "II")]
+            why = "; ".join(f"Case {c}: fmi2Error at t = {t:.2f} s" for c, t in zip(("I", "II"), ended)
+                            if t is not None) or "not run"
+            lines.append(f"| {what} | – | – | – | – | – | – | {why} |")
             continue
         fd = findings(mi, mii)
         extra = float(np.linalg.norm(mii["dev"] - mi["dev"]))

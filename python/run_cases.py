@@ -8,7 +8,7 @@ With --matrix: the study of docs/paper_cases.md instead (paper_study.py): Cases 
 default bit law, each option of the experiment matrix on Cases I and II, three realizations of
 the default and of the best option, every number of the page's tables and its figures:
 
-python python/run_cases.py --matrix --horizon 200 --realization-horizon 100 --workers 2 \
+python python/run_cases.py --matrix --horizon 200 --realization-horizon 200 --workers 2 \
     --out out/paper_study
 """
 

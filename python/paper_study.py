@@ -504,9 +504,13 @@ def report(out, args):
     for option, (what, _, _) in OPTIONS.items():
         mi, mii = get("I", option), get("II", option)
         if mi is None or mii is None:
-            ended = [failed_at(out, c, option) for c in ("I", "II")]
-            why = "; ".join(f"Case {c}: fmi2Error at t = {t:.2f} s" for c, t in zip(("I", "II"), ended)
-                            if t is not None) or "not run"
+            def state(c, m):
+                t = failed_at(out, c, option)
+                return ("ran (below)" if m is not None else
+                        f"fmi2Error at t = {t:.2f} s" if t is not None else "not run")
+            states = [(c, state(c, m)) for c, m in (("I", mi), ("II", mii))
+                      if not (c, option) == ("I", "paper_search")]
+            why = "; ".join(f"Case {c}: {w}" for c, w in states)
             lines.append(f"| {what} | – | – | – | – | – | – | {why} |")
             continue
         fd = findings(mi, mii)

@@ -212,8 +212,8 @@ def metrics(out, case, option, realization, horizon):
     m["axial_peak"], m["axial_peak_f"] = peak(f, a)
     # The same over the run's second half, the settled state (a run passes through stick-slip
     # into whirl or rattle, and the whole run's spectrum mixes them).
-    late = t >= 0.5 * horizon
-    f, a = spectrum(t[late], r["bit_axial_velocity"][late] * 1e3)
+    second_half = t >= 0.5 * horizon
+    f, a = spectrum(t[second_half], r["bit_axial_velocity"][second_half] * 1e3)
     m["axial_late"], m["axial_late_f"] = peak(f, a)
     keep = t >= SKIP
     ax = r["bit_axial_velocity"][keep] * 1e3

@@ -297,6 +297,7 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = grid(axes)
+    names = [n for n, _ in axes]
     runs = [dict(start, **p) for p in points]
     configs = read_configs({r["config_file"] for r in runs if "config_file" in r})
     fmu_bytes = pathlib.Path(fmu).read_bytes()
@@ -317,23 +318,22 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
         bar = tqdm(total=len(runs), unit="point", disable=not progress, file=sys.stderr)
         cpu = 0.0
         # Each point as it finishes, so an interrupted sweep keeps the points it had.
-        done_file = open(out / "points_done.csv", "w", newline="")
-        done = csv.writer(done_file)
-        done.writerow([n for n, _ in axes] + COLUMNS)
-        for fut in as_completed(futures):
-            i = futures[fut]
-            try:
-                row = fut.result()
-            except Exception as e:  # the worker died or the task could not run
-                row = {k: float("nan") for k in RESULTS}
-                row["error"] = f"{type(e).__name__}: {e}".replace("\n", " ")
-            cpu += row.pop("cpu_s", 0.0)
-            rows[i] = dict(points[i], **row)
-            done.writerow(csv_row([n for n, _ in axes], rows[i]))
-            done_file.flush()
-            bar.update(1)
+        with open(out / "points_done.csv", "w", newline="") as done_file:
+            done = csv.writer(done_file)
+            done.writerow(names + COLUMNS)
+            for fut in as_completed(futures):
+                i = futures[fut]
+                try:
+                    row = fut.result()
+                except Exception as e:  # the worker died or the task could not run
+                    row = {k: float("nan") for k in RESULTS}
+                    row["error"] = f"{type(e).__name__}: {e}".replace("\n", " ")
+                cpu += row.pop("cpu_s", 0.0)
+                rows[i] = dict(points[i], **row)
+                done.writerow(csv_row(names, rows[i]))
+                done_file.flush()
+                bar.update(1)
         bar.close()
-        done_file.close()
         wall = time.time() - t0
         if progress:
             print(f"{len(rows)} points, {sum(1 for r in rows if r['error'])} failed; "
@@ -344,7 +344,7 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
         client.close()
         if cluster is not None:
             cluster.close()
-    write_csv(out / "sweep.csv", [n for n, _ in axes], rows)
+    write_csv(out / "sweep.csv", names, rows)
     maps = plot_map(axes, rows, out / "ssi_map.png")
     if len(axes) == 1:
         plot_line(axes[0][0], rows, out / f"sweep_{axes[0][0]}.png")

@@ -1,204 +1,241 @@
-//! Benchmark: the paper's full model, Case II by default (resources/case2.json: Table 1 string,
-//! near-vertical well, casing, open hole with the elliptical bottom 150 m, wall contact, bit law)
-//! started in steady drilling at 60 rpm and 100 kN. In one run: a fixed 0.05 ms reference, fixed
-//! 0.1 ms steps (the paper's), and the scenario's step control (error-controlled steps when
-//! `solver.step_tolerance` > 0). Prints for each the steps taken, steps/s, wall seconds per
-//! simulated second, the share of time in residual, tangent, factorization and solve, and the
-//! largest deviation of the bit outputs from the reference over their range.
+//! Benchmark over the regimes users study (docs/numerics.md, "Benchmark"): smooth Case II
+//! drilling, stick-slip at 30 rpm with a constant top speed, the ZTorque rig at 30 rpm, Case II
+//! at 150 rpm (whirl, wall impacts) and Detournay bit bounce. For each, in one run: a fixed
+//! 0.05 ms reference, fixed 0.1 ms steps (the paper's) and the step control; printed for each
+//! run: wall seconds per simulated second, steps/s, steps, rejections, factorizations, Newton
+//! iterations per step, and its deviation from the reference — for smooth drilling the largest
+//! deviation of the bit outputs over their range, for the others the statistics the studies
+//! read (stick-slip index, the bit speed's rms above 20 Hz, spectral peaks, the largest contact
+//! force, the mean surface torque).
 //!
-//! cargo run --release --example bench [simulated seconds, default 1] [--case FILE]
-//!     [--no-contact] [--no-reference] [--tolerance TOL] [--max-step S[,S...]] [--compare]
+//! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
+//!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
+//!     [--compare]
 //!
-//! `--case resources/default_scenario.json` runs Case I (circular hole). `--tolerance` and
-//! `--max-step` override the scenario's step control. `--compare` adds the unoptimised
-//! reference kernels (dual-number element and contact forces) at fixed 0.1 ms.
+//! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
+//! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
+//! element and contact forces) at fixed 0.1 ms.
 
-use drillstring::config::Scenario;
-use drillstring::simulation::{Outputs, Simulation};
-use drillstring::system::Inputs;
-use std::time::Instant;
+#[path = "regimes/mod.rs"]
+mod regimes;
 
-/// Outputs are compared every millisecond (also the communication step).
-const SAMPLE: f64 = 1e-3;
+use regimes::{Metrics, Regime, Trace};
 
-struct Run {
-    label: String,
-    wall: f64,
-    samples: Vec<Outputs>,
+/// One run's settings: label, internal step, step tolerance (None: the scenario's).
+struct Setting {
+    label: &'static str,
+    internal_step: Option<f64>,
+    tolerance: Option<f64>,
+    reference_kernels: bool,
 }
 
-fn run(label: &str, sc: &Scenario, horizon: f64, contact: bool, reference: bool) -> Run {
-    let t0 = Instant::now();
-    let mut sim = Simulation::from_scenario(sc, &Inputs::default()).expect("steady start");
-    if !contact {
-        sim.model_mut().remove_contact();
-    }
-    let start = t0.elapsed().as_secs_f64();
-    let n = (horizon / SAMPLE).round() as usize;
-    let mut samples = Vec::with_capacity(n);
-    let t0 = Instant::now();
-    for _ in 0..n {
-        if reference {
-            sim.step_reference(SAMPLE)
-        } else {
-            sim.step(SAMPLE)
-        }
-        .expect("step");
-        samples.push(sim.outputs());
-    }
-    let wall = t0.elapsed().as_secs_f64();
-    let st = sim.hht().stats;
-    let s = sim.model().string();
+fn describe(r: &Regime, s: &Setting, t: &Trace) {
+    let st = &t.stats;
+    let steps_per_s = st.steps as f64 / t.wall;
     println!(
-        "[{label}] {} elements, {} unknowns ({} matrix entries), contact {}; steady start {start:.2} s",
-        s.elements.len(),
-        s.pattern().n,
-        s.pattern().nnz(),
-        if contact { "on" } else { "off" }
-    );
-    println!(
-        "[{label}] {} steps ({} rejected) over {horizon} s in {wall:.3} s: {:.0} steps/s, {:.3} wall s per simulated s",
+        "  {:<24} {:>7.3} {:>8.0} {:>9} {:>8} {:>8} {:>6.2}{}",
+        s.label,
+        t.wall / r.horizon,
+        steps_per_s,
         st.steps,
         st.rejected_steps,
-        st.steps as f64 / wall,
-        wall / horizon
-    );
-    let share = |x: f64| 100.0 * x / wall;
-    let other = wall
-        - st.residual_time
-        - st.tangent_time
-        - st.factor_time
-        - st.solve_time
-        - st.force_update_time;
-    println!(
-        "[{label}] time: residual {:.1} %, tangent {:.1} %, factorization {:.1} %, solve {:.1} %, \
-         force update M Δa {:.1} %, other (predictor, updates, geometry, outputs) {:.1} %",
-        share(st.residual_time),
-        share(st.tangent_time),
-        share(st.factor_time),
-        share(st.solve_time),
-        share(st.force_update_time),
-        share(other)
-    );
-    println!(
-        "[{label}] Newton iterations/step {:.3}, factorizations {}, failed steps {}",
-        st.iterations as f64 / st.steps as f64,
         st.factorizations,
-        st.failed_steps
+        st.iterations as f64 / st.steps.max(1) as f64,
+        t.failed
+            .as_ref()
+            .map_or(String::new(), |f| format!("  FAILED {f}"))
     );
-    Run {
-        label: label.to_string(),
-        wall,
-        samples,
-    }
 }
 
-type Pick = fn(&Outputs) -> f64;
+type Pick = fn(&drillstring::simulation::Outputs) -> f64;
 const FIELDS: [(&str, Pick); 4] = [
-    ("bit_axial_velocity", |o| o.bit_axial_velocity),
-    ("bit_angular_velocity", |o| o.bit_angular_velocity),
-    ("weight_on_bit", |o| o.weight_on_bit),
-    ("surface_torque", |o| o.surface_torque),
+    ("bit axial v", |o| o.bit_axial_velocity),
+    ("bit ω", |o| o.bit_angular_velocity),
+    ("WOB", |o| o.weight_on_bit),
+    ("surface torque", |o| o.surface_torque),
 ];
 
-/// The largest deviation of each bit output from the reference, over the reference's range.
-fn deviations(run: &Run, reference: &Run) -> [f64; 4] {
+/// The largest deviation of each bit output from the reference, over the reference's range (%).
+fn deviations(run: &Trace, reference: &Trace) -> [f64; 4] {
     FIELDS.map(|(_, pick)| {
         let diff = run
-            .samples
+            .outputs
             .iter()
-            .zip(&reference.samples)
+            .zip(&reference.outputs)
             .map(|(a, b)| (pick(a) - pick(b)).abs())
             .fold(0.0_f64, f64::max);
-        let values = || reference.samples.iter().map(pick);
+        let values = || reference.outputs.iter().map(pick);
         let range = values().fold(f64::MIN, f64::max) - values().fold(f64::MAX, f64::min);
-        diff / range.max(f64::MIN_POSITIVE)
+        100.0 * diff / range.max(f64::MIN_POSITIVE)
     })
+}
+
+fn statistics_row(label: &str, m: &Metrics, reference: Option<&Metrics>) {
+    let values = [
+        m.ssi,
+        m.rms_hf,
+        m.peak_hf.0,
+        m.peak_axial.0,
+        m.peak_axial.1,
+        m.swing.0,
+        m.max_contact,
+        m.mean_torque,
+    ];
+    let text: Vec<String> = match reference {
+        None => values.iter().map(|v| format!("{v:>9.3}")).collect(),
+        Some(r) => {
+            let base = [
+                r.ssi,
+                r.rms_hf,
+                r.peak_hf.0,
+                r.peak_axial.0,
+                r.peak_axial.1,
+                r.swing.0,
+                r.max_contact,
+                r.mean_torque,
+            ];
+            values
+                .iter()
+                .zip(base)
+                .map(|(v, b)| format!("{:>+8.1}%", 100.0 * (v - b) / b.abs().max(1e-12)))
+                .collect()
+        }
+    };
+    println!("  {label:<24} {}", text.join(" "));
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let horizon: f64 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(1.0);
     let flag = |f: &str| args.iter().any(|a| a == f);
     let value = |f: &str| {
         args.iter()
             .position(|a| a == f)
-            .map(|i| args[i + 1].clone())
+            .and_then(|i| args.get(i + 1).cloned())
     };
-    let contact = !flag("--no-contact");
-    let case = value("--case").map_or_else(
-        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/case2.json"),
-        std::path::PathBuf::from,
-    );
-    let mut sc = Scenario::from_file(&case).expect("scenario");
-    if let Some(t) = value("--tolerance") {
-        sc.solver.step_tolerance = t.parse().expect("tolerance");
-    }
-    // Several largest steps, comma-separated, give one step-control run each.
-    let max_steps: Vec<f64> = value("--max-step").map_or_else(
-        || vec![sc.solver.internal_step],
-        |v| v.split(',').map(|x| x.parse().expect("max step")).collect(),
-    );
-    sc.solver.internal_step = max_steps[0];
-    println!(
-        "scenario {}; step control: internal_step {} s, step_tolerance {}",
-        case.display(),
-        sc.solver.internal_step,
-        sc.solver.step_tolerance
-    );
-    let fixed = |h: f64| {
-        let mut f = sc.clone();
-        f.solver.internal_step = h;
-        f.solver.step_tolerance = 0.0;
-        f
-    };
-    let mut runs = Vec::new();
+    let scale: f64 = value("--scale").map_or(1.0, |v| v.parse().expect("--scale"));
+    let chosen: Option<Vec<String>> =
+        value("--regimes").map(|v| v.split(',').map(str::to_string).collect());
+    let number = |f: &str| value(f).map(|v| v.parse::<f64>().expect(f));
+    let mut settings = Vec::new();
     if !flag("--no-reference") {
-        runs.push(run("fixed 0.05 ms", &fixed(5e-5), horizon, contact, false));
+        settings.push(Setting {
+            label: "fixed 0.05 ms",
+            internal_step: Some(5e-5),
+            tolerance: Some(0.0),
+            reference_kernels: false,
+        });
     }
-    runs.push(run("fixed 0.1 ms", &fixed(1e-4), horizon, contact, false));
-    for &h in &max_steps {
-        let mut c = sc.clone();
-        c.solver.internal_step = h;
-        let label = format!("step control, max {h} s");
-        runs.push(run(&label, &c, horizon, contact, false));
-    }
+    settings.push(Setting {
+        label: "fixed 0.1 ms",
+        internal_step: Some(1e-4),
+        tolerance: Some(0.0),
+        reference_kernels: false,
+    });
+    settings.push(Setting {
+        label: "step control",
+        internal_step: number("--max-step"),
+        tolerance: number("--tolerance"),
+        reference_kernels: false,
+    });
     if flag("--compare") {
-        runs.push(run(
-            "fixed 0.1 ms, reference kernels",
-            &fixed(1e-4),
-            horizon,
-            contact,
-            true,
-        ));
+        settings.push(Setting {
+            label: "fixed 0.1 ms, ref. kernels",
+            internal_step: Some(1e-4),
+            tolerance: Some(0.0),
+            reference_kernels: true,
+        });
     }
-    let base = runs
-        .iter()
-        .find(|r| r.label == "fixed 0.1 ms")
-        .expect("run");
-    for r in &runs {
-        println!(
-            "{:>32}: {:.3} wall s per simulated s, {:.2}x the fixed 0.1 ms run's speed",
-            r.label,
-            r.wall / horizon,
-            base.wall / r.wall
-        );
-    }
-    if flag("--no-reference") {
-        return;
-    }
-    let reference = &runs[0];
-    for r in &runs[1..] {
-        let d = deviations(r, reference);
-        let text: Vec<String> = FIELDS
+    // Each regime on each mesh (`--meshes`, as in examples/convergence.rs; the scenario's own
+    // by default), so that a table before and after a mesh change comes from one run.
+    let meshes: Vec<_> = value("--meshes").map_or_else(
+        || vec![None],
+        |v| v.split(',').map(regimes::parse_mesh).collect(),
+    );
+    for (r, mesh) in regimes::all(scale)
+        .into_iter()
+        .flat_map(|r| meshes.iter().map(move |m| (r.clone(), *m)))
+    {
+        let wanted = chosen
+            .as_ref()
+            .map_or(r.bench, |c| c.iter().any(|n| n == r.name));
+        if !wanted {
+            continue;
+        }
+        let sv = &r.scenario.solver;
+        let traces: Vec<Trace> = settings
             .iter()
-            .zip(d)
-            .map(|((name, _), x)| format!("{name} {:.2} %", 100.0 * x))
+            .map(|s| {
+                let h = s.internal_step.unwrap_or(sv.internal_step);
+                let tol = s.tolerance.unwrap_or(sv.step_tolerance);
+                regimes::run(&r, h, tol, mesh, s.reference_kernels)
+            })
             .collect();
+        let t0 = &traces[0];
         println!(
-            "{:>32}: largest deviation from fixed 0.05 ms over {horizon} s, of the range: {}",
-            r.label,
-            text.join(", ")
+            "== {}: {} — {} s, {} ms communication steps, mesh {} ({} elements), start {:.2} s",
+            r.name,
+            r.what,
+            r.horizon,
+            1e3 * r.comm,
+            regimes::label(&mesh),
+            t0.elements,
+            t0.start
         );
+        println!(
+            "  {:<24} {:>7} {:>8} {:>9} {:>8} {:>8} {:>6}",
+            "run", "wall s/s", "steps/s", "steps", "rejected", "factors", "it/step"
+        );
+        for (s, t) in settings.iter().zip(&traces) {
+            describe(&r, s, t);
+        }
+        let fixed = &traces[settings
+            .iter()
+            .position(|s| s.label == "fixed 0.1 ms")
+            .unwrap()];
+        let control = &traces[settings
+            .iter()
+            .position(|s| s.label == "step control")
+            .unwrap()];
+        println!(
+            "  step control: {:.2}x the fixed 0.1 ms run's speed",
+            fixed.wall / control.wall
+        );
+        if flag("--no-reference") {
+            continue;
+        }
+        let reference = &traces[0];
+        if r.chaotic {
+            println!(
+                "  {:<24} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+                "statistics",
+                "SSI",
+                "rms>20Hz",
+                "hf peak",
+                "ax. peak",
+                "ax. mm/s",
+                "swing Hz",
+                "max Fc kN",
+                "T kN·m"
+            );
+            let m0 = regimes::metrics(reference);
+            statistics_row(settings[0].label, &m0, None);
+            for (s, t) in settings.iter().zip(&traces).skip(1) {
+                statistics_row(s.label, &regimes::metrics(t), Some(&m0));
+            }
+        } else {
+            for (s, t) in settings.iter().zip(&traces).skip(1) {
+                let d = deviations(t, reference);
+                let text: Vec<String> = FIELDS
+                    .iter()
+                    .zip(d)
+                    .map(|((name, _), x)| format!("{name} {x:.2} %"))
+                    .collect();
+                println!(
+                    "  {:<24} largest deviation from fixed 0.05 ms, of the range: {}",
+                    s.label,
+                    text.join(", ")
+                );
+            }
+        }
     }
 }

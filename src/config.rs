@@ -337,6 +337,14 @@ block!(
     MeshEntry {
         /// Longest element (m); every section boundary is also an element boundary.
         max_element_length: f64 = 47.5,
+        /// Highest torsional and axial frequency the elements near the bit carry (Hz; 0: equal
+        /// elements of `max_element_length` per section): at most c/(4 f) long
+        /// ([`MeshRule`](crate::string::MeshRule)).
+        max_frequency: f64 = 60.0,
+        /// Length above the bit within which the elements carry `max_frequency` (m).
+        graded_length: f64 = 1000.0,
+        /// Largest ratio of an element's length to the one below it above `graded_length` (1).
+        growth: f64 = 1.25,
     }
 );
 block!(
@@ -636,13 +644,17 @@ impl Scenario {
             sv.step_tolerance,
             &c::STEP_TOLERANCE,
         )?;
+        let m = &self.mesh;
         check(
             "mesh.max_element_length",
-            self.mesh.max_element_length,
+            m.max_element_length,
             0.0,
             false,
             1000.0,
         )?;
+        check("mesh.max_frequency", m.max_frequency, 0.0, true, 10_000.0)?;
+        check("mesh.graded_length", m.graded_length, 0.0, true, 100_000.0)?;
+        check("mesh.growth", m.growth, 1.0, true, 10.0)?;
         check_constant("mud.density", self.mud.density, &c::MUD_DENSITY)?;
         Ok(())
     }

@@ -56,6 +56,122 @@ impl Default for Material {
     }
 }
 
+/// How long the elements are (docs/physics.md, "The mesh"; the scenario key `mesh`).
+///
+/// Within `graded_length` of the bit every element is at most a quarter of the shortest
+/// torsional or axial wavelength at `max_frequency` in its section, c/(4 f): a chain of such
+/// elements (twist linear in each, consistent mass) carries waves to f with a phase error of
+/// 10 % and has its cut-off at (4√3/π) f ≈ 2.2 f, so that what the bottom-hole assembly excites
+/// below that travels up the string instead of being trapped at the bit. Above `graded_length`
+/// each element is at most `growth` times the one below it. No element is longer than
+/// `max_element_length`. `max_frequency` = 0 gives equal elements of at most
+/// `max_element_length` in each section.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshRule {
+    /// Longest element (m).
+    pub max_element_length: f64,
+    /// Highest frequency carried near the bit (Hz); 0: no frequency rule.
+    pub max_frequency: f64,
+    /// Length above the bit within which `max_frequency` is carried (m).
+    pub graded_length: f64,
+    /// Largest ratio of an element's length to the one below it, above `graded_length` (1).
+    pub growth: f64,
+}
+
+impl MeshRule {
+    /// Equal elements of at most `max_element_length` per section, no frequency rule.
+    pub fn uniform(max_element_length: f64) -> Self {
+        MeshRule {
+            max_element_length,
+            max_frequency: 0.0,
+            graded_length: 0.0,
+            growth: 1.0,
+        }
+    }
+
+    /// Refuses a rule that cannot mesh: each value finite and at least its bound (the element
+    /// length above it).
+    fn check(&self) -> Result<(), Error> {
+        let limits = [
+            ("max_element_length", self.max_element_length, 0.0, false),
+            ("max_frequency", self.max_frequency, 0.0, true),
+            ("graded_length", self.graded_length, 0.0, true),
+            ("growth", self.growth, 1.0, true),
+        ];
+        for (key, v, lo, closed) in limits {
+            let ok = v.is_finite() && (v > lo || (closed && v == lo));
+            if !ok {
+                let need = if closed { ">=" } else { ">" };
+                return Err(Error::Mesh(format!(
+                    "mesh: {key} must be {need} {lo}, got {v}"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The longest element that carries `max_frequency` in a section: c/(4 f) with c the slower
+    /// of its torsional √(GJ/I_ρ) and axial √(EA/m) wave speeds (DESIGN: waves carried).
+    pub fn carrying_length(&self, p: &SectionProps) -> f64 {
+        let c = (p.gj / p.polar_inertia).sqrt().min((p.ea / p.mass).sqrt());
+        if self.max_frequency > 0.0 {
+            c / (4.0 * self.max_frequency)
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The element lengths of each section, top to bit: laid from the bit upwards, each the
+    /// longest the rule allows at its lower end's distance from the bit; a section's last two
+    /// elements share what remains, so that none is a sliver.
+    pub fn element_lengths(
+        &self,
+        sections: &[SectionSpec],
+        props: &[SectionProps],
+    ) -> Vec<Vec<f64>> {
+        if self.max_frequency == 0.0 {
+            return sections
+                .iter()
+                .map(|s| {
+                    let n = (s.length / self.max_element_length - 1e-9).ceil().max(1.0) as usize;
+                    vec![s.length / n as f64; n]
+                })
+                .collect();
+        }
+        let mut out = vec![Vec::new(); sections.len()];
+        let (mut x, mut below) = (0.0, f64::INFINITY);
+        for k in (0..sections.len()).rev() {
+            let carry = self.carrying_length(&props[k]);
+            let mut remaining = sections[k].length;
+            let les = &mut out[k];
+            while remaining > 0.0 {
+                let mut allowed = self.max_element_length;
+                if x < self.graded_length - 1e-9 {
+                    allowed = allowed.min(carry);
+                } else {
+                    allowed = allowed.min(self.growth * below);
+                }
+                let le = if remaining <= allowed * (1.0 + 1e-9) {
+                    remaining
+                } else if remaining < 2.0 * allowed {
+                    remaining / 2.0
+                } else {
+                    allowed
+                };
+                les.push(le);
+                remaining -= le;
+                if remaining < 1e-9 * sections[k].length {
+                    remaining = 0.0;
+                }
+                x += le;
+                below = le;
+            }
+            les.reverse();
+        }
+        out
+    }
+}
+
 /// Number of prescribed coordinates (the top node's r, θ, μ1, μ2).
 pub const FIRST_FREE: usize = 6;
 
@@ -81,43 +197,43 @@ pub struct DrillString {
 }
 
 impl DrillString {
-    /// Meshes the string so that its last node is the bit at `bit_md`, with elements no longer
-    /// than `max_element_length` and element breaks at every section boundary.
+    /// Meshes the string so that its last node is the bit at `bit_md`, with element lengths
+    /// from `rule` (docs/physics.md, "The mesh") and element breaks at every section boundary.
     pub fn mesh(
         sections: &[SectionSpec],
         material: &Material,
         path: &WellPath,
         bit_md: f64,
-        max_element_length: f64,
+        rule: &MeshRule,
     ) -> Result<Self, Error> {
         if sections.is_empty() {
             return Err(Error::Mesh("string: at least one section is needed".into()));
         }
-        if max_element_length.is_nan() || max_element_length <= 0.0 {
-            return Err(Error::Mesh(format!(
-                "mesh: max_element_length must be > 0, got {max_element_length}"
-            )));
-        }
+        rule.check()?;
+        let props: Vec<SectionProps> = sections
+            .iter()
+            .map(|s| {
+                SectionProps::tube(
+                    s.od,
+                    s.id,
+                    material.youngs_modulus,
+                    material.poisson_ratio,
+                    material.density,
+                    s.mass_per_length,
+                    s.inertia_per_length,
+                )
+            })
+            .collect();
+        let lengths = rule.element_lengths(sections, &props);
         let total: f64 = sections.iter().map(|s| s.length).sum();
         let mut md = bit_md - total;
         let mut node_md = vec![md];
         let mut elements = Vec::new();
         let mut element_section = Vec::new();
-        for (k, s) in sections.iter().enumerate() {
-            let props = SectionProps::tube(
-                s.od,
-                s.id,
-                material.youngs_modulus,
-                material.poisson_ratio,
-                material.density,
-                s.mass_per_length,
-                s.inertia_per_length,
-            );
-            let n = (s.length / max_element_length - 1e-9).ceil().max(1.0) as usize;
-            let le = s.length / n as f64;
-            for _ in 0..n {
+        for (k, les) in lengths.iter().enumerate() {
+            for &le in les {
                 let md0 = md;
-                elements.push(Element::new(le, props, |x| {
+                elements.push(Element::new(le, props[k], |x| {
                     GaussFrame::from_path(&path.at(md0 + x))
                 }));
                 element_section.push(k);

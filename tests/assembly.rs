@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
-use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{Model, StringParams};
 use drillstring::well::{Station, Vec3, WellPath};
 
@@ -19,7 +19,14 @@ fn curved_model() -> (Model, Vec<f64>) {
         tube(0.1492, 0.1274, 40.0, Some(36.9)),
         tube(0.2032, 0.0714, 20.0, None),
     ];
-    let string = DrillString::mesh(&sections, &Material::default(), &path, 100.0, 12.0).unwrap();
+    let string = DrillString::mesh(
+        &sections,
+        &Material::default(),
+        &path,
+        100.0,
+        &MeshRule::uniform(12.0),
+    )
+    .unwrap();
     let q = string.reference_coordinates(&path);
     let model = Model::new(string, &path, StringParams::default());
     let tip = model.string().nodes() - 1;

@@ -7,7 +7,7 @@ use common::*;
 use drillstring::bit::{BitLaw, Cut, DetournayBit, FormationBit, PaperBit};
 use drillstring::contact::ContactParams;
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
-use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{Model, Origin, StringParams};
 use drillstring::well::{EllipseSearch, Hole, HoleSection, Shape, Vec3, WellPath};
 
@@ -154,7 +154,16 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
         tube(0.1492, 0.1274, 40.0, Some(36.9)),
         tube(0.2032, 0.0714, 20.0, None),
     ];
-    let mesh = || DrillString::mesh(&sections, &Material::default(), &path, 60.0, 10.0).unwrap();
+    let mesh = || {
+        DrillString::mesh(
+            &sections,
+            &Material::default(),
+            &path,
+            60.0,
+            &MeshRule::uniform(10.0),
+        )
+        .unwrap()
+    };
     let hole = Hole::new(vec![
         circle(-1.0, 35.0, 0.16),
         HoleSection {

@@ -113,7 +113,7 @@ fn stick_slip_at_low_speed_and_not_at_high_speed() {
             &drillstring::string::Material::default(),
             &path,
             2200.0,
-            47.5,
+            &drillstring::string::MeshRule::uniform(47.5),
         )
         .unwrap()
     };

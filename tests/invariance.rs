@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use drillstring::beam::SectionProps;
-use drillstring::string::{DrillString, Material};
+use drillstring::string::{DrillString, Material, MeshRule};
 use drillstring::system::Model;
 use drillstring::well::Vec3;
 use nalgebra::{Rotation3, Unit};
@@ -94,7 +94,7 @@ fn rigid_rotation_leaves_strain_energy_unchanged() {
             &Material::default(),
             &path,
             120.0,
-            10.0,
+            &MeshRule::uniform(10.0),
         )
         .unwrap();
         if gj_free {

@@ -11,7 +11,7 @@ use drillstring::contact::{ContactParams, contact_load};
 use drillstring::imbalance::Imbalance;
 use drillstring::simulation::Simulation;
 use drillstring::solver::{Dynamics, Tangent};
-use drillstring::string::{DrillString, FIRST_FREE, Material};
+use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{GRAVITY, Inputs, Model};
 use drillstring::well::{EllipseSearch, Shape, Vec3, paper_closest_point};
 
@@ -221,7 +221,14 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
 fn imbalance_load_is_m_e_omega_squared_along_the_rotating_mass_centre() {
     let path = straight_path(0.0, 0.0);
     let section = tube(0.2032, 0.0714, 60.0, None);
-    let string = DrillString::mesh(&[section], &Material::default(), &path, 60.0, 10.0).unwrap();
+    let string = DrillString::mesh(
+        &[section],
+        &Material::default(),
+        &path,
+        60.0,
+        &MeshRule::uniform(10.0),
+    )
+    .unwrap();
     let mass = string.elements[0].props.mass;
     let ecc = 2e-3;
     let imbalance = Imbalance::new(&string, &path, |_| ecc).unwrap();
@@ -262,7 +269,7 @@ fn imbalance_jacobian_matches_finite_differences() {
             &Material::default(),
             &path,
             30.0,
-            10.0,
+            &MeshRule::uniform(10.0),
         )
     };
     let mut model = Model::new(mesh().unwrap(), &path, weightless()).with_imbalance(|_| 3e-3);

@@ -7,7 +7,7 @@ use crate::Error;
 use crate::bit::{BitLaw, DetournayBit, FormationBit, PaperBit};
 use crate::config::{BitLawKind, Scenario};
 use crate::contact::ContactParams;
-use crate::string::{DrillString, Material, SectionSpec};
+use crate::string::{DrillString, Material, MeshRule, SectionSpec};
 use crate::well::{Hole, HoleSection, Shape, Station, WellPath};
 
 impl Model {
@@ -42,7 +42,12 @@ impl Model {
             &material,
             &path,
             sc.bit_depth,
-            sc.mesh.max_element_length,
+            &MeshRule {
+                max_element_length: sc.mesh.max_element_length,
+                max_frequency: sc.mesh.max_frequency,
+                graded_length: sc.mesh.graded_length,
+                growth: sc.mesh.growth,
+            },
         )?;
         let q = string.reference_coordinates(&path);
         let hole = Hole::new(

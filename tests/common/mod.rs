@@ -3,7 +3,7 @@
 
 use drillstring::solver::{Dynamics, SparsePattern};
 use drillstring::string::FIRST_FREE;
-use drillstring::string::{DrillString, Material, SectionSpec};
+use drillstring::string::{DrillString, Material, MeshRule, SectionSpec};
 use drillstring::system::{Model, StringParams};
 use drillstring::well::{Station, Vec3, WellPath};
 
@@ -41,7 +41,7 @@ pub fn uniform_model(
         &Material::default(),
         path,
         length,
-        max_element_length,
+        &MeshRule::uniform(max_element_length),
     )
     .unwrap();
     let q = string.reference_coordinates(path);

@@ -337,14 +337,13 @@ block!(
     MeshEntry {
         /// Longest element (m); every section boundary is also an element boundary.
         max_element_length: f64 = 47.5,
-        /// Highest torsional and axial frequency the elements near the bit carry (Hz; 0: equal
-        /// elements of `max_element_length` per section): at most c/(4 f) long
+        /// The elements' torsional cut-off (Hz; 0: equal elements of `max_element_length` per
+        /// section): every element at most √3 c/(π f) long
         /// ([`MeshRule`](crate::string::MeshRule)).
-        max_frequency: f64 = 60.0,
-        /// Length above the bit within which the elements carry `max_frequency` (m).
-        graded_length: f64 = 1000.0,
-        /// Largest ratio of an element's length to the one below it above `graded_length` (1).
-        growth: f64 = 1.25,
+        max_frequency: f64 = 75.0,
+        /// With N > 0, the elements grow with the distance from the bit so far that a wave the
+        /// grading reflects loses N e-folds to the damping before it is back (1; 0: no grading).
+        return_decay: f64 = 0.0,
     }
 );
 block!(
@@ -653,8 +652,7 @@ impl Scenario {
             1000.0,
         )?;
         check("mesh.max_frequency", m.max_frequency, 0.0, true, 10_000.0)?;
-        check("mesh.graded_length", m.graded_length, 0.0, true, 100_000.0)?;
-        check("mesh.growth", m.growth, 1.0, true, 10.0)?;
+        check("mesh.return_decay", m.return_decay, 0.0, true, 100.0)?;
         check_constant("mud.density", self.mud.density, &c::MUD_DENSITY)?;
         Ok(())
     }

@@ -20,6 +20,7 @@ pub mod imbalance;
 pub mod indicators;
 pub mod lanes;
 pub mod packed_floats;
+pub mod signal;
 pub mod simulation;
 pub mod solver;
 pub mod string;

@@ -58,24 +58,27 @@ impl Default for Material {
 
 /// How long the elements are (docs/physics.md, "The mesh"; the scenario key `mesh`).
 ///
-/// Within `graded_length` of the bit every element is at most a quarter of the shortest
-/// torsional or axial wavelength at `max_frequency` in its section, c/(4 f): a chain of such
-/// elements (twist linear in each, consistent mass) carries waves to f with a phase error of
-/// 10 % and has its cut-off at (4√3/π) f ≈ 2.2 f, so that what the bottom-hole assembly excites
-/// below that travels up the string instead of being trapped at the bit. Above `graded_length`
-/// each element is at most `growth` times the one below it. No element is longer than
-/// `max_element_length`. `max_frequency` = 0 gives equal elements of at most
+/// A chain of elements (twist linear in each, consistent mass) passes torsional waves only up
+/// to its cut-off f_c = √3 c/(π L_e); above it a wave cannot travel, and what the bottom-hole
+/// assembly excites there stays trapped at the bit (docs/convergence.md). So every element is
+/// at most √3 c/(π f) long, f = `max_frequency`, c the slower of its section's torsional
+/// √(GJ/I_ρ) and axial √(EA/m) wave speeds. With `return_decay` N > 0 the elements may grow
+/// with the distance d from the bit, to 2√3 √(c β_k d / N): every wave the grading's cut-off
+/// reflects there loses N e-folds to the stiffness-proportional damping β_k on its way down and
+/// back, 2d β_k ω²/(2c) ≥ N (an option: it changes whirl, docs/convergence.md). No element is
+/// longer than `max_element_length`; `max_frequency` = 0 gives equal elements of at most
 /// `max_element_length` in each section.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MeshRule {
     /// Longest element (m).
     pub max_element_length: f64,
-    /// Highest frequency carried near the bit (Hz); 0: no frequency rule.
+    /// The elements' torsional cut-off (Hz); 0: no frequency rule.
     pub max_frequency: f64,
-    /// Length above the bit within which `max_frequency` is carried (m).
-    pub graded_length: f64,
-    /// Largest ratio of an element's length to the one below it, above `graded_length` (1).
-    pub growth: f64,
+    /// N: the e-folds a wave reflected by the grading loses before it is back at the bit (1);
+    /// 0: no grading.
+    pub return_decay: f64,
+    /// β_k (s): the stiffness-proportional damping that attenuates the waves.
+    pub damping: f64,
 }
 
 impl MeshRule {
@@ -84,8 +87,8 @@ impl MeshRule {
         MeshRule {
             max_element_length,
             max_frequency: 0.0,
-            graded_length: 0.0,
-            growth: 1.0,
+            return_decay: 0.0,
+            damping: 0.0,
         }
     }
 
@@ -95,8 +98,8 @@ impl MeshRule {
         let limits = [
             ("max_element_length", self.max_element_length, 0.0, false),
             ("max_frequency", self.max_frequency, 0.0, true),
-            ("graded_length", self.graded_length, 0.0, true),
-            ("growth", self.growth, 1.0, true),
+            ("return_decay", self.return_decay, 0.0, true),
+            ("damping", self.damping, 0.0, true),
         ];
         for (key, v, lo, closed) in limits {
             let ok = v.is_finite() && (v > lo || (closed && v == lo));
@@ -110,20 +113,26 @@ impl MeshRule {
         Ok(())
     }
 
-    /// The longest element that carries `max_frequency` in a section: c/(4 f) with c the slower
-    /// of its torsional √(GJ/I_ρ) and axial √(EA/m) wave speeds (DESIGN: waves carried).
-    pub fn carrying_length(&self, p: &SectionProps) -> f64 {
-        let c = (p.gj / p.polar_inertia).sqrt().min((p.ea / p.mass).sqrt());
-        if self.max_frequency > 0.0 {
-            c / (4.0 * self.max_frequency)
-        } else {
-            f64::INFINITY
+    /// The longest element the rule allows in a section whose lower end is `d` above the bit
+    /// (m): √3 c/(π f), with grading at least 2√3 √(c β_k d / N), at most `max_element_length`.
+    pub fn allowed_length(&self, p: &SectionProps, d: f64) -> f64 {
+        if self.max_frequency == 0.0 {
+            return self.max_element_length;
         }
+        let c = (p.gj / p.polar_inertia).sqrt().min((p.ea / p.mass).sqrt());
+        let carrying = 3f64.sqrt() * c / (std::f64::consts::PI * self.max_frequency);
+        let graded = if self.return_decay > 0.0 {
+            2.0 * 3f64.sqrt() * (c * self.damping * d / self.return_decay).sqrt()
+        } else {
+            0.0
+        };
+        carrying.max(graded).min(self.max_element_length)
     }
 
-    /// The element lengths of each section, top to bit: laid from the bit upwards, each the
-    /// longest the rule allows at its lower end's distance from the bit; a section's last two
-    /// elements share what remains, so that none is a sliver.
+    /// The element lengths of each section, top to bit. Without a frequency rule, equal
+    /// elements per section; with one, laid from the bit upwards, each the longest the rule
+    /// allows at its lower end, a section's last two sharing what remains so that none is a
+    /// sliver.
     pub fn element_lengths(
         &self,
         sections: &[SectionSpec],
@@ -139,18 +148,12 @@ impl MeshRule {
                 .collect();
         }
         let mut out = vec![Vec::new(); sections.len()];
-        let (mut x, mut below) = (0.0, f64::INFINITY);
+        let mut d = 0.0;
         for k in (0..sections.len()).rev() {
-            let carry = self.carrying_length(&props[k]);
             let mut remaining = sections[k].length;
             let les = &mut out[k];
-            while remaining > 0.0 {
-                let mut allowed = self.max_element_length;
-                if x < self.graded_length - 1e-9 {
-                    allowed = allowed.min(carry);
-                } else {
-                    allowed = allowed.min(self.growth * below);
-                }
+            while remaining > 1e-9 * sections[k].length {
+                let allowed = self.allowed_length(&props[k], d);
                 let le = if remaining <= allowed * (1.0 + 1e-9) {
                     remaining
                 } else if remaining < 2.0 * allowed {
@@ -160,11 +163,7 @@ impl MeshRule {
                 };
                 les.push(le);
                 remaining -= le;
-                if remaining < 1e-9 * sections[k].length {
-                    remaining = 0.0;
-                }
-                x += le;
-                below = le;
+                d += le;
             }
             les.reverse();
         }

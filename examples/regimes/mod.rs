@@ -10,6 +10,7 @@
 #![allow(dead_code)] // each example uses its own part
 
 use drillstring::config::{BitLawKind, MeshEntry, Scenario};
+use drillstring::signal::{peak, rms_above, spectrum, stick_slip_index};
 use drillstring::simulation::{Outputs, Simulation};
 use drillstring::system::Inputs;
 use std::path::{Path, PathBuf};
@@ -35,6 +36,8 @@ pub struct Regime {
     pub inputs: Inputs,
     /// A top drive turning the string, coupled speed → string, surface torque → drive.
     pub drive: Option<Controller>,
+    /// The inputs at time t, if they change during the run.
+    pub schedule: Option<fn(f64, &Inputs) -> Inputs>,
     /// Simulated time (s).
     pub horizon: f64,
     /// Communication step (s).
@@ -57,6 +60,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
     let case2 = scenario(&root, "resources/case2.json");
     let mut bounce = scenario(&root, "tests/data/vertical_detournay.json");
     bounce.bit.law = BitLawKind::Detournay;
+    bounce.feed.autodriller = false;
     let base = Inputs::default();
     let at = |speed: f64, wob: f64| Inputs {
         top_drive_speed: rpm(speed),
@@ -70,6 +74,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
             scenario: case2.clone(),
             inputs: base,
             drive: None,
+            schedule: None,
             horizon: 10.0 * scale,
             comm: 1e-3,
             chaotic: false,
@@ -81,6 +86,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
             scenario: case1.clone(),
             inputs: at(30.0, 100e3),
             drive: None,
+            schedule: None,
             horizon: 30.0 * scale,
             comm: 2e-3,
             chaotic: true,
@@ -92,6 +98,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
             scenario: case1,
             inputs: at(30.0, 100e3),
             drive: Some(Controller::ZTorque),
+            schedule: None,
             horizon: 30.0 * scale,
             comm: 2e-3,
             chaotic: true,
@@ -103,6 +110,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
             scenario: case2.clone(),
             inputs: at(150.0, 100e3),
             drive: None,
+            schedule: None,
             horizon: 10.0 * scale,
             comm: 1e-3,
             chaotic: true,
@@ -110,10 +118,16 @@ pub fn all(scale: f64) -> Vec<Regime> {
         },
         Regime {
             name: "bounce",
-            what: "1150 m vertical string, Detournay's law, 120 rpm, 40 kN",
+            what: "1150 m vertical string, Detournay's law, 120 rpm, fed at 1 mm/s by the block; \
+                   lifted 10 cm at 1 s and lowered at 3 s: the bit leaves the bottom and lands",
             scenario: bounce,
-            inputs: at(120.0, 40e3),
+            inputs: Inputs {
+                top_drive_speed: rpm(120.0),
+                wob_setpoint: 0.0,
+                block_velocity: 1e-3,
+            },
             drive: None,
+            schedule: Some(lift_and_land),
             horizon: 10.0 * scale,
             comm: 1e-3,
             chaotic: true,
@@ -125,12 +139,27 @@ pub fn all(scale: f64) -> Vec<Regime> {
             scenario: case2,
             inputs: base,
             drive: None,
+            schedule: None,
             horizon: 200.0 * scale,
             comm: 1e-3,
             chaotic: true,
             bench: false,
         },
     ]
+}
+
+/// The block lifts the string at 0.2 m/s over 1–1.5 s and lowers it so over 3–3.5 s; else
+/// `base`'s feed.
+fn lift_and_land(t: f64, base: &Inputs) -> Inputs {
+    let block_velocity = match t {
+        t if (1.0..1.5).contains(&t) => -0.2,
+        t if (3.0..3.5).contains(&t) => 0.2,
+        _ => base.block_velocity,
+    };
+    Inputs {
+        block_velocity,
+        ..*base
+    }
 }
 
 /// The measured depth of the lateral sensor: 6175 m (the paper's BHA sensor) or, in a shorter
@@ -206,15 +235,15 @@ pub fn run(
     };
     let clock = Instant::now();
     for _ in 0..n {
+        let mut inputs = r.schedule.map_or(r.inputs, |f| f(sim.time(), &r.inputs));
         if let Some(d) = &mut drive {
             // Both sides step from the values exchanged at the communication point.
             let torque = sim.outputs().surface_torque;
-            let inputs = Inputs {
-                top_drive_speed: d.state.speed,
-                ..r.inputs
-            };
-            sim.model_mut().set_inputs(&inputs);
+            inputs.top_drive_speed = d.state.speed;
             d.step(r.inputs.top_drive_speed, torque, r.comm);
+        }
+        if drive.is_some() || r.schedule.is_some() {
+            sim.model_mut().set_inputs(&inputs);
         }
         let stepped = if reference_kernels {
             sim.step_reference(r.comm)
@@ -242,57 +271,6 @@ fn drillstring_tuning(c: Controller) -> topdrive::drive::Tuning {
     }
 }
 
-/// The amplitude spectrum 2|X_k|/N of x (mean removed, rectangular window) at the bins
-/// f_k = k/(N dt) in [lo, hi]: (f_k, amplitude).
-pub fn spectrum(x: &[f64], dt: f64, lo: f64, hi: f64) -> Vec<(f64, f64)> {
-    let n = x.len();
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let df = 1.0 / (n as f64 * dt);
-    let (k0, k1) = (
-        (lo / df).ceil() as usize,
-        ((hi / df).floor() as usize).min(n / 2),
-    );
-    (k0.max(1)..=k1)
-        .map(|k| {
-            // The bin by a rotating phasor: one complex multiply per sample.
-            let w = -2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            let (step_re, step_im) = (w.cos(), w.sin());
-            let (mut c, mut s) = (1.0_f64, 0.0_f64);
-            let (mut re, mut im) = (0.0, 0.0);
-            for (i, &xi) in x.iter().enumerate() {
-                if i % 1024 == 0 {
-                    // Renormalize the phasor from the exact angle against drift.
-                    let a = w * i as f64;
-                    (c, s) = (a.cos(), a.sin());
-                }
-                re += (xi - mean) * c;
-                im += (xi - mean) * s;
-                (c, s) = (c * step_re - s * step_im, c * step_im + s * step_re);
-            }
-            (k as f64 * df, 2.0 * (re * re + im * im).sqrt() / n as f64)
-        })
-        .collect()
-}
-
-/// The rms of x's content above `f` (Parseval: the variance less the bins up to f).
-pub fn rms_above(x: &[f64], dt: f64, f: f64) -> f64 {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
-    let low: f64 = spectrum(x, dt, 0.0, f)
-        .iter()
-        .map(|(_, a)| a * a / 2.0)
-        .sum();
-    (var - low).max(0.0).sqrt()
-}
-
-/// The largest bin of a spectrum: (frequency, amplitude).
-pub fn peak(s: &[(f64, f64)]) -> (f64, f64) {
-    s.iter()
-        .copied()
-        .fold((0.0, f64::MIN), |m, p| if p.1 > m.1 { p } else { m })
-}
-
 /// The numbers the studies compare, each over the stated window of a run.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Metrics {
@@ -312,6 +290,8 @@ pub struct Metrics {
     pub mean_torque: f64,
     /// The mean bit speed over the second half (rpm).
     pub mean_speed: f64,
+    /// The share of the communication points with the bit off bottom (bit bounce).
+    pub off_bottom: f64,
 }
 
 /// A trace's metrics.
@@ -326,13 +306,10 @@ pub fn metrics(t: &Trace) -> Metrics {
         .iter()
         .map(|o| o.bit_angular_velocity * 30.0 / std::f64::consts::PI)
         .collect();
-    let last = &t.outputs[n - window..];
-    let (lo, hi, sum) = last
+    let last: Vec<f64> = t.outputs[n - window..]
         .iter()
-        .fold((f64::MAX, f64::MIN, 0.0), |(lo, hi, s), o| {
-            let w = o.bit_angular_velocity;
-            (lo.min(w), hi.max(w), s + w)
-        });
+        .map(|o| o.bit_angular_velocity)
+        .collect();
     let axial: Vec<f64> = half.iter().map(|o| 1e3 * o.bit_axial_velocity).collect();
     let lat = &t.lateral[n / 2..];
     let s1 = spectrum(
@@ -354,7 +331,7 @@ pub fn metrics(t: &Trace) -> Metrics {
         .collect();
     let nyquist = 0.5 / t.dt;
     Metrics {
-        ssi: (hi - lo) / (2.0 * sum / window as f64),
+        ssi: stick_slip_index(&last),
         rms_hf: rms_above(&speed, t.dt, 20.0),
         peak_hf: peak(&spectrum(&speed, t.dt, 20.0, nyquist.min(200.0))),
         peak_axial: peak(&spectrum(&axial, t.dt, 1.0, 40.0)),
@@ -367,12 +344,13 @@ pub fn metrics(t: &Trace) -> Metrics {
             / 1e3,
         mean_torque: half.iter().map(|o| o.surface_torque).sum::<f64>() / half.len() as f64 / 1e3,
         mean_speed: speed.iter().sum::<f64>() / speed.len() as f64,
+        off_bottom: t.outputs.iter().filter(|o| !o.drilling.on_bottom).count() as f64 / n as f64,
     }
 }
 
-/// A mesh from `L` (equal elements of at most L m per section), `fF:G:R[:L]` (elements
-/// carrying F Hz within G m of the bit, growing by R per element above, at most L m; 47.5 by
-/// default) or `default` (None: the scenario's own).
+/// A mesh from `L` (equal elements of at most L m per section), `fF:N[:L]` (elements carrying
+/// F Hz near the bit, growing with return decay N above, at most L m; 47.5 by default) or
+/// `default` (None: the scenario's own).
 pub fn parse_mesh(text: &str) -> Option<MeshEntry> {
     if text == "default" {
         return None;
@@ -388,9 +366,8 @@ pub fn parse_mesh(text: &str) -> Option<MeshEntry> {
             let p: Vec<f64> = rest.split(':').map(num).collect();
             MeshEntry {
                 max_frequency: p[0],
-                graded_length: p[1],
-                growth: p[2],
-                max_element_length: p.get(3).copied().unwrap_or(47.5),
+                return_decay: p[1],
+                max_element_length: p.get(2).copied().unwrap_or(47.5),
             }
         }
     })
@@ -405,8 +382,8 @@ pub fn label(m: &Option<MeshEntry>) -> String {
         format!("{} m", m.max_element_length)
     } else {
         format!(
-            "{} Hz/{} m/x{}/{} m",
-            m.max_frequency, m.graded_length, m.growth, m.max_element_length
+            "{} Hz, N {:.2}, ≤ {} m",
+            m.max_frequency, m.return_decay, m.max_element_length
         )
     }
 }

@@ -45,8 +45,8 @@ impl Model {
             &MeshRule {
                 max_element_length: sc.mesh.max_element_length,
                 max_frequency: sc.mesh.max_frequency,
-                graded_length: sc.mesh.graded_length,
-                growth: sc.mesh.growth,
+                return_decay: sc.mesh.return_decay,
+                damping: sc.damping.rayleigh_beta,
             },
         )?;
         let q = string.reference_coordinates(&path);

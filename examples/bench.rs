@@ -10,24 +10,37 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--compare]
+//!     [--compare] [--before]
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
 //! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
-//! element and contact forces) at fixed 0.1 ms.
+//! element and contact forces) at fixed 0.1 ms. `--before` adds the previous round, in the same
+//! run: the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate
+//! down to h_max/4096); its statistics are compared with this round's reference.
 
 #[path = "regimes/mod.rs"]
 mod regimes;
 
+use drillstring::config::MeshEntry;
 use regimes::{Metrics, Regime, Trace};
 
-/// One run's settings: label, internal step, step tolerance (None: the scenario's).
+/// One run's settings: label, internal step and step tolerance (None: the scenario's), mesh
+/// (None: the `--meshes` one) and error level (None: the default).
 struct Setting {
     label: &'static str,
     internal_step: Option<f64>,
     tolerance: Option<f64>,
+    mesh: Option<MeshEntry>,
+    error_level: Option<u32>,
     reference_kernels: bool,
 }
+
+/// The mesh of the previous round: equal elements of at most 47.5 m per part.
+const BEFORE_MESH: MeshEntry = MeshEntry {
+    max_element_length: 47.5,
+    max_frequency: 0.0,
+    return_decay: 0.0,
+};
 
 fn describe(r: &Regime, s: &Setting, t: &Trace) {
     let st = &t.stats;
@@ -122,6 +135,8 @@ fn main() {
             label: "fixed 0.05 ms",
             internal_step: Some(5e-5),
             tolerance: Some(0.0),
+            mesh: None,
+            error_level: None,
             reference_kernels: false,
         });
     }
@@ -129,12 +144,16 @@ fn main() {
         label: "fixed 0.1 ms",
         internal_step: Some(1e-4),
         tolerance: Some(0.0),
+        mesh: None,
+        error_level: None,
         reference_kernels: false,
     });
     settings.push(Setting {
         label: "step control",
         internal_step: number("--max-step"),
         tolerance: number("--tolerance"),
+        mesh: None,
+        error_level: None,
         reference_kernels: false,
     });
     if flag("--compare") {
@@ -142,7 +161,29 @@ fn main() {
             label: "fixed 0.1 ms, ref. kernels",
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
+            mesh: None,
+            error_level: None,
             reference_kernels: true,
+        });
+    }
+    if flag("--before") {
+        // The previous round in the same run: its mesh at fixed 0.1 ms and with its step
+        // control (the error estimate down to h_max/4096).
+        settings.push(Setting {
+            label: "before: 47.5 m, fixed 0.1 ms",
+            internal_step: Some(1e-4),
+            tolerance: Some(0.0),
+            mesh: Some(BEFORE_MESH),
+            error_level: None,
+            reference_kernels: false,
+        });
+        settings.push(Setting {
+            label: "before: 47.5 m, control",
+            internal_step: None,
+            tolerance: None,
+            mesh: Some(BEFORE_MESH),
+            error_level: Some(12),
+            reference_kernels: false,
         });
     }
     // Each regime on each mesh (`--meshes`, as in examples/convergence.rs; the scenario's own
@@ -167,7 +208,16 @@ fn main() {
             .map(|s| {
                 let h = s.internal_step.unwrap_or(sv.internal_step);
                 let tol = s.tolerance.unwrap_or(sv.step_tolerance);
-                regimes::run(&r, h, tol, mesh, s.reference_kernels)
+                regimes::run(
+                    &r,
+                    &regimes::Settings {
+                        internal_step: h,
+                        step_tolerance: tol,
+                        mesh: s.mesh.or(mesh),
+                        error_level: s.error_level,
+                        reference_kernels: s.reference_kernels,
+                    },
+                )
             })
             .collect();
         let t0 = &traces[0];
@@ -200,6 +250,16 @@ fn main() {
             "  step control: {:.2}x the fixed 0.1 ms run's speed",
             fixed.wall / control.wall
         );
+        if let Some(b) = settings
+            .iter()
+            .position(|s| s.label == "before: 47.5 m, control")
+        {
+            println!(
+                "  before (47.5 m, its control) to after (the default mesh and control): {:.2}x \
+                 the speed",
+                traces[b].wall / control.wall
+            );
+        }
         if flag("--no-reference") {
             continue;
         }

@@ -99,7 +99,16 @@ fn main() {
             "off"
         );
         for m in &meshes {
-            let t = regimes::run(&r, step, tol, *m, false);
+            let t = regimes::run(
+                &r,
+                &regimes::Settings {
+                    internal_step: step,
+                    step_tolerance: tol,
+                    mesh: *m,
+                    error_level: None,
+                    reference_kernels: false,
+                },
+            );
             let x = regimes::metrics(&t);
             println!(
                 "  {:<28} {:>5} {:>7.3} {:>8} {:>7.3} {:>8.3} {:>6.1}/{:<7.3} {:>7.2}/{:<8.2} {:>6.2}/{:<7.2} {:>8.1} {:>7.2} {:>7.2} {:>5.3}{}",

@@ -192,16 +192,32 @@ pub struct Trace {
     pub failed: Option<String>,
 }
 
-/// Runs a regime with the scenario's solver settings replaced by (`internal_step`,
-/// `step_tolerance`) and, if given, its mesh by `mesh`; with `reference_kernels` on the
-/// unoptimised dual-number element and contact forces.
-pub fn run(
-    r: &Regime,
-    internal_step: f64,
-    step_tolerance: f64,
-    mesh: Option<MeshEntry>,
-    reference_kernels: bool,
-) -> Trace {
+/// How a regime is run: the solver settings replacing the scenario's, the mesh (None: the
+/// scenario's), the deepest level the error control asks for (None: the default) and whether
+/// on the unoptimised dual-number element and contact forces.
+#[derive(Clone, Copy, Debug)]
+pub struct Settings {
+    /// The fixed step, or the largest with error control (s).
+    pub internal_step: f64,
+    /// The step tolerance (0: fixed steps).
+    pub step_tolerance: f64,
+    /// The mesh.
+    pub mesh: Option<MeshEntry>,
+    /// `HhtParams::error_level`.
+    pub error_level: Option<u32>,
+    /// The reference kernels.
+    pub reference_kernels: bool,
+}
+
+/// Runs a regime as `s` says.
+pub fn run(r: &Regime, s: &Settings) -> Trace {
+    let Settings {
+        internal_step,
+        step_tolerance,
+        mesh,
+        error_level,
+        reference_kernels,
+    } = *s;
     let mut sc = r.scenario.clone();
     sc.solver.internal_step = internal_step;
     sc.solver.step_tolerance = step_tolerance;
@@ -210,6 +226,11 @@ pub fn run(
     }
     let clock = Instant::now();
     let mut sim = Simulation::from_scenario(&sc, &r.inputs).expect("steady start");
+    if let Some(level) = error_level {
+        let mut p = sim.hht().params;
+        p.error_level = level;
+        sim.set_hht_params(p);
+    }
     let mut drive = r.drive.map(|c| {
         let tuning = drillstring_tuning(c);
         TopDrive::steady(

@@ -44,6 +44,8 @@ pub struct HhtParams {
     /// Local velocity error tolerance (m/s or rad/s per step) of error-controlled steps;
     /// 0: fixed steps.
     pub step_tolerance: f64,
+    /// Deepest level the error estimate asks for, h_max/2^level ([`ERROR_LEVEL`]; up to 12).
+    pub error_level: u32,
 }
 
 impl HhtParams {
@@ -58,6 +60,7 @@ impl HhtParams {
             refactor_rate: 0.25,
             max_halvings: 5,
             step_tolerance: 0.0,
+            error_level: ERROR_LEVEL,
         }
     }
 }
@@ -68,8 +71,13 @@ impl Default for HhtParams {
     }
 }
 
-/// Deepest step level: h_max/2^12.
+/// Deepest step level: h_max/2^12, for steps whose Newton iteration fails.
 const MAX_LEVEL: u32 = 12;
+/// Deepest level the error estimate asks for by default: h_max/16 (62.5 µs at the default 1 ms, finer than
+/// the paper's converged 0.1 ms). A step there is accepted whatever its estimate: at a contact
+/// or the bit's landing the estimate resolves the ringing up to the mesh's cut-off, which no
+/// statistic reads (docs/numerics.md, "Step control").
+const ERROR_LEVEL: u32 = 4;
 /// A level is left upwards after this many steps (times 2^backoff) whose error would stay below
 /// the tolerance at twice the step.
 const CALM_STEPS: u32 = 8;
@@ -97,15 +105,16 @@ pub struct StepMemory {
 }
 
 impl StepMemory {
-    /// A full step of the level accepted with this error ratio: count it towards a growth.
-    fn accept(&mut self, ratio: f64) {
+    /// A full step of the level accepted with this error ratio: count it towards a growth
+    /// (below the error level, where only Newton's failures lead, whatever the ratio).
+    fn accept(&mut self, ratio: f64, error_level: u32) {
         let needed = CALM_STEPS << self.backoff;
         if self.grown && self.calm + 1 >= CALM_STEPS {
             // The grown level held: forget one failed growth.
             self.grown = false;
             self.backoff = self.backoff.saturating_sub(1);
         }
-        if self.level > 0 && 4.0 * ratio < GROWTH_MARGIN {
+        if self.level > 0 && (4.0 * ratio < GROWTH_MARGIN || self.level > error_level) {
             self.calm += 1;
             if self.calm >= needed {
                 self.level -= 1;
@@ -429,9 +438,10 @@ impl Hht {
         Ok(())
     }
 
-    /// Error-controlled steps up to t_end: a step whose error estimate exceeds the tolerance, or
-    /// whose Newton iteration fails, is retried at half the step; after [`CALM_STEPS`] steps
-    /// that could have been twice as long, the step doubles (up to h_max).
+    /// Error-controlled steps up to t_end: a step whose error estimate exceeds the tolerance
+    /// (down to h_max/2^`error_level`), or whose Newton iteration fails (down to
+    /// h_max/2^[`MAX_LEVEL`]), is retried at half the step; after [`CALM_STEPS`] steps that
+    /// could have been twice as long, the step doubles (up to h_max).
     fn advance_controlled(
         &mut self,
         model: &mut dyn Dynamics,
@@ -453,9 +463,9 @@ impl Hht {
             let solved = self.solve(model, h).map(|()| self.error_ratio(h));
             let mut c = self.control;
             match solved {
-                Ok(ratio) if ratio <= 1.0 || c.level >= MAX_LEVEL => {
+                Ok(ratio) if ratio <= 1.0 || c.level >= self.params.error_level.min(MAX_LEVEL) => {
                     if h >= level_h * (1.0 - 1e-6) {
-                        c.accept(ratio);
+                        c.accept(ratio, self.params.error_level);
                     }
                     self.control = c;
                     self.commit(model, h);

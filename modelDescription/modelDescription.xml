@@ -26,6 +26,7 @@
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/><DisplayUnit name="MPa" factor="1e-6"/></Unit>
     <Unit name="m/N"><BaseUnit kg="-1" s="2"/></Unit>
+    <Unit name="B"><DisplayUnit name="GB" factor="1e-9"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors: bad input, calls in the wrong state, failures"/>
@@ -260,6 +261,9 @@
     </ScalarVariable>
     <!-- 75 --><ScalarVariable name="profile_file" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="if set, a CSV written at fmi2Terminate: per contact point along the string, its md and the largest contact force, friction force and penetration over the run">
       <String start=""/>
+    </ScalarVariable>
+    <!-- 76 --><ScalarVariable name="memory_budget" valueReference="141" causality="parameter" variability="fixed" initial="exact" description="size budget: a scenario whose estimated memory (elements, contact points, the band factorization, one saved state) is above it is refused at fmi2ExitInitializationMode before anything large is allocated">
+      <Real unit="B" min="1e6" max="1e15" start="4e9"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -83,6 +83,9 @@ pub struct Scenario {
     /// The drilling fluid.
     #[serde(default)]
     pub mud: MudEntry,
+    /// The size budget (the FMI parameter `memory_budget`; not a key of a scenario file).
+    #[serde(default)]
+    pub limits: LimitsEntry,
 }
 
 /// One string section, top to bit: the key `string[i]`. The stiffnesses always come from `od`,
@@ -347,6 +350,14 @@ block!(
     }
 );
 block!(
+    /// The size budget (docs/guarantees.md, "The size budget"): set by the FMI parameter only.
+    LimitsEntry {
+        /// Estimated memory above which a scenario is refused before it is built (bytes); the
+        /// parameter [`memory_budget`](c::MEMORY_BUDGET).
+        memory_budget: f64 = c::MEMORY_BUDGET.start,
+    }
+);
+block!(
     /// Drilling fluid (0: none, as in the paper): the key `mud`.
     MudEntry {
         /// Fluid density for buoyancy (kg/m³; 0: none); the parameter
@@ -358,7 +369,7 @@ block!(
 /// The model constants that are FMI parameters, as scenario keys with their parameter. A
 /// scenario file that sets one is refused ([`Scenario::from_json`]); the FMU sets the
 /// [`Scenario`]'s field from the parameter.
-pub const PARAMETER_KEYS: [(&str, &str); 28] = [
+pub const PARAMETER_KEYS: [(&str, &str); 29] = [
     ("contact.stiffness", "contact_stiffness"),
     ("contact.exponent", "contact_exponent"),
     ("contact.damping", "contact_damping"),
@@ -387,6 +398,7 @@ pub const PARAMETER_KEYS: [(&str, &str); 28] = [
     ("solver.step_tolerance", "step_tolerance"),
     ("solver.hht_alpha", "hht_alpha"),
     ("mud.density", "mud_density"),
+    ("limits.memory_budget", "memory_budget"),
 ];
 
 /// Refuses a scenario text that sets a model constant of [`PARAMETER_KEYS`], naming the key and
@@ -654,6 +666,11 @@ impl Scenario {
         check("mesh.max_frequency", m.max_frequency, 0.0, true, 10_000.0)?;
         check("mesh.return_decay", m.return_decay, 0.0, true, 100.0)?;
         check_constant("mud.density", self.mud.density, &c::MUD_DENSITY)?;
+        check_constant(
+            "limits.memory_budget",
+            self.limits.memory_budget,
+            &c::MEMORY_BUDGET,
+        )?;
         Ok(())
     }
 }

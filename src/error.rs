@@ -24,6 +24,9 @@ pub enum Error {
     Step(StepError),
     /// A saved state that does not fit the model or is damaged.
     State(String),
+    /// The scenario is larger than the size budget allows, or a large buffer could not be
+    /// allocated (the message names the key or the buffer, the count and the bytes).
+    Memory(String),
 }
 
 impl std::fmt::Display for Error {
@@ -34,7 +37,8 @@ impl std::fmt::Display for Error {
             | Error::Mesh(m)
             | Error::Start(m)
             | Error::Statics(m)
-            | Error::State(m) => f.write_str(m),
+            | Error::State(m)
+            | Error::Memory(m) => f.write_str(m),
             Error::Step(e) => e.fmt(f),
         }
     }

@@ -10,6 +10,7 @@ pub mod adapter;
 pub mod autodiff;
 pub mod beam;
 pub mod bit;
+pub mod budget;
 pub mod config;
 pub mod constants;
 pub mod contact;

@@ -5,6 +5,7 @@
 
 use crate::Error;
 use crate::beam::MaterialPoint;
+use crate::budget;
 use crate::config::{Scenario, StartKind};
 use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
 use crate::solver::{self, Dynamics, Hht, HhtParams};
@@ -131,32 +132,64 @@ impl Simulation {
         params: HhtParams,
         internal_step: f64,
     ) -> Result<Self, Error> {
-        Simulation::start(StartKind::Steady, model, q, params, internal_step)
+        Simulation::start(
+            StartKind::Steady,
+            model,
+            q,
+            params,
+            internal_step,
+            &mut |_| {},
+        )
     }
 
     /// Starts as `how` says ([`Model::initial_state`]): [`Simulation::steady`], or released at
-    /// rest (docs/physics.md, "The start at rest").
+    /// rest (docs/physics.md, "The start at rest"); the statics' progress goes to `report`.
     pub fn start(
         how: StartKind,
         mut model: Model,
         mut q: Vec<f64>,
         params: HhtParams,
         internal_step: f64,
+        report: &mut dyn FnMut(&str),
     ) -> Result<Self, Error> {
-        let v = model.initial_state(how, &mut q)?;
+        let v = model.initial_state(how, &mut q, report)?;
         Simulation::new(model, &q, &v, params, internal_step)
     }
 
     /// A scenario's run at the given inputs, started as the scenario's `start` says.
     pub fn from_scenario(sc: &Scenario, inputs: &Inputs) -> Result<Self, Error> {
+        Simulation::from_scenario_reporting(sc, inputs, &mut |_| {})
+    }
+
+    /// [`Simulation::from_scenario`], its stages reported to `report` as they pass: the size
+    /// budget's check, the mesh, each load increment of the statics, the start. A scenario
+    /// above its size budget is refused before anything large is allocated
+    /// ([`budget::check`]).
+    pub fn from_scenario_reporting(
+        sc: &Scenario,
+        inputs: &Inputs,
+        report: &mut dyn FnMut(&str),
+    ) -> Result<Self, Error> {
+        let size = budget::check(sc)?;
+        report(&format!(
+            "size: {} elements, {} unknowns, {} contact points, an estimated {} (budget {})",
+            size.elements,
+            size.unknowns,
+            size.contact_points,
+            budget::bytes(size.bytes),
+            budget::bytes(sc.limits.memory_budget)
+        ));
         let (mut model, q) = Model::from_scenario(sc)?;
+        report("mesh, well path and hole built; steady drilling: statics");
         model.set_inputs(inputs);
         let params = HhtParams {
             tol: sc.solver.tolerance,
             step_tolerance: sc.solver.step_tolerance,
             ..HhtParams::with_alpha(sc.solver.hht_alpha)
         };
-        Simulation::start(sc.start, model, q, params, sc.solver.internal_step)
+        let sim = Simulation::start(sc.start, model, q, params, sc.solver.internal_step, report)?;
+        report("started: the integrator's first factorization, the cut history and the feed set");
+        Ok(sim)
     }
 
     /// The run's state.

@@ -132,27 +132,77 @@ impl MeshRule {
     /// The element lengths of each section, top to bit. Without a frequency rule, equal
     /// elements per section; with one, laid from the bit upwards, each the longest the rule
     /// allows at its lower end, a section's last two sharing what remains so that none is a
-    /// sliver.
+    /// sliver. More than [`MAX_ELEMENTS`] elements, or storage the machine cannot give, is an
+    /// error.
     pub fn element_lengths(
         &self,
         sections: &[SectionSpec],
         props: &[SectionProps],
-    ) -> Vec<Vec<f64>> {
-        if self.max_frequency == 0.0 {
-            return sections
-                .iter()
-                .map(|s| {
-                    let n = (s.length / self.max_element_length - 1e-9).ceil().max(1.0) as usize;
-                    vec![s.length / n as f64; n]
-                })
-                .collect();
+    ) -> Result<Vec<Vec<f64>>, Error> {
+        let mut counts = vec![0usize; sections.len()];
+        let mut total = 0;
+        self.lay(sections, props, |k, _| {
+            counts[k] += 1;
+            total += 1;
+            total <= MAX_ELEMENTS
+        });
+        if total > MAX_ELEMENTS {
+            return Err(Error::Memory(format!(
+                "mesh: more than {MAX_ELEMENTS} elements (the matrix positions are 32-bit)"
+            )));
         }
-        let mut out = vec![Vec::new(); sections.len()];
+        let mut out = Vec::new();
+        for &n in &counts {
+            let mut les = Vec::new();
+            reserve(&mut les, n, "the element lengths")?;
+            out.push(les);
+        }
+        self.lay(sections, props, |k, le| {
+            out[k].push(le);
+            true
+        });
+        out.iter_mut().for_each(|les| les.reverse());
+        Ok(out)
+    }
+
+    /// The number of elements the rule lays, counted up to `cap + 1` (a size budget's check
+    /// needs no more, and a rule with absurdly short elements is not laid out in full).
+    pub fn element_count(
+        &self,
+        sections: &[SectionSpec],
+        props: &[SectionProps],
+        cap: usize,
+    ) -> usize {
+        let mut count = 0;
+        self.lay(sections, props, |_, _| {
+            count += 1;
+            count <= cap
+        });
+        count
+    }
+
+    /// Lays the elements section by section from the bit upwards, calling `emit(section,
+    /// length)` for each until it returns false.
+    fn lay(
+        &self,
+        sections: &[SectionSpec],
+        props: &[SectionProps],
+        mut emit: impl FnMut(usize, f64) -> bool,
+    ) {
         let mut d = 0.0;
         for k in (0..sections.len()).rev() {
-            let mut remaining = sections[k].length;
-            let les = &mut out[k];
-            while remaining > 1e-9 * sections[k].length {
+            let length = sections[k].length;
+            if self.max_frequency == 0.0 {
+                let n = (length / self.max_element_length - 1e-9).ceil().max(1.0);
+                for _ in 0..n as u64 {
+                    if !emit(k, length / n) {
+                        return;
+                    }
+                }
+                continue;
+            }
+            let mut remaining = length;
+            while remaining > 1e-9 * length {
                 let allowed = self.allowed_length(&props[k], d);
                 let le = if remaining <= allowed * (1.0 + 1e-9) {
                     remaining
@@ -161,15 +211,28 @@ impl MeshRule {
                 } else {
                     allowed
                 };
-                les.push(le);
+                if !emit(k, le) {
+                    return;
+                }
                 remaining -= le;
                 d += le;
             }
-            les.reverse();
         }
-        out
     }
 }
+
+/// Reserves room for `n` more items in `v`, or says which buffer could not be had.
+pub fn reserve<T>(v: &mut Vec<T>, n: usize, what: &str) -> Result<(), Error> {
+    v.try_reserve_exact(n).map_err(|_| {
+        Error::Memory(format!(
+            "{what}: {n} items of {} bytes could not be allocated",
+            std::mem::size_of::<T>()
+        ))
+    })
+}
+
+/// The most elements a mesh may have: the element matrices' value positions are 32-bit.
+pub const MAX_ELEMENTS: usize = (u32::MAX as usize) / (4 * ELEMENT_DOFS * ELEMENT_DOFS);
 
 /// Number of prescribed coordinates (the top node's r, θ, μ1, μ2).
 pub const FIRST_FREE: usize = 6;
@@ -195,6 +258,24 @@ pub struct DrillString {
     positions: Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>,
 }
 
+/// The cross-section properties of each part of the string table.
+pub fn section_props(sections: &[SectionSpec], material: &Material) -> Vec<SectionProps> {
+    sections
+        .iter()
+        .map(|s| {
+            SectionProps::tube(
+                s.od,
+                s.id,
+                material.youngs_modulus,
+                material.poisson_ratio,
+                material.density,
+                s.mass_per_length,
+                s.inertia_per_length,
+            )
+        })
+        .collect()
+}
+
 impl DrillString {
     /// Meshes the string so that its last node is the bit at `bit_md`, with element lengths
     /// from `rule` (docs/physics.md, "The mesh") and element breaks at every section boundary.
@@ -209,26 +290,18 @@ impl DrillString {
             return Err(Error::Mesh("string: at least one section is needed".into()));
         }
         rule.check()?;
-        let props: Vec<SectionProps> = sections
-            .iter()
-            .map(|s| {
-                SectionProps::tube(
-                    s.od,
-                    s.id,
-                    material.youngs_modulus,
-                    material.poisson_ratio,
-                    material.density,
-                    s.mass_per_length,
-                    s.inertia_per_length,
-                )
-            })
-            .collect();
-        let lengths = rule.element_lengths(sections, &props);
+        let props = section_props(sections, material);
+        let lengths = rule.element_lengths(sections, &props)?;
+        let n_el: usize = lengths.iter().map(Vec::len).sum();
         let total: f64 = sections.iter().map(|s| s.length).sum();
         let mut md = bit_md - total;
-        let mut node_md = vec![md];
+        let mut node_md = Vec::new();
         let mut elements = Vec::new();
         let mut element_section = Vec::new();
+        reserve(&mut node_md, n_el + 1, "the nodes")?;
+        reserve(&mut elements, n_el, "the elements")?;
+        reserve(&mut element_section, n_el, "the elements' sections")?;
+        node_md.push(md);
         for (k, les) in lengths.iter().enumerate() {
             for &le in les {
                 let md0 = md;
@@ -240,7 +313,7 @@ impl DrillString {
                 node_md.push(md);
             }
         }
-        let (pattern, positions) = chain_pattern(elements.len());
+        let (pattern, positions) = chain_pattern(elements.len())?;
         let top = path.at(node_md[0]);
         Ok(DrillString {
             top_basis: nalgebra::Matrix3::from_columns(&[top.normal1, top.normal2, top.tangent]),
@@ -338,11 +411,16 @@ impl DrillString {
     }
 }
 
+/// A chain's sparse pattern and each element's map from its 14×14 entries to value positions.
+type ChainPattern = (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>);
+
 /// Pattern of a chain of `n_el` elements over the free coordinates (global index minus
 /// [`FIRST_FREE`]), and each element's map from its 14×14 entries to value positions.
-fn chain_pattern(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>) {
+fn chain_pattern(n_el: usize) -> Result<ChainPattern, Error> {
     let n = NODE_DOFS * (n_el + 1) - FIRST_FREE;
-    let mut columns = vec![Vec::new(); n];
+    let mut columns = Vec::new();
+    reserve(&mut columns, n, "the matrix columns")?;
+    columns.resize(n, Vec::new());
     for e in 0..n_el {
         let free: Vec<usize> = (NODE_DOFS * e..NODE_DOFS * e + ELEMENT_DOFS)
             .filter_map(|g| g.checked_sub(FIRST_FREE))
@@ -351,8 +429,15 @@ fn chain_pattern(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMEN
             columns[c].extend_from_slice(&free);
         }
     }
-    let mut col_ptr = vec![0];
+    let mut col_ptr = Vec::new();
+    reserve(&mut col_ptr, n + 1, "the matrix columns")?;
+    col_ptr.push(0);
     let mut row_idx = Vec::new();
+    reserve(
+        &mut row_idx,
+        n * (ELEMENT_DOFS + NODE_DOFS),
+        "the matrix pattern",
+    )?;
     for mut rows in columns {
         rows.sort_unstable();
         rows.dedup();
@@ -364,20 +449,20 @@ fn chain_pattern(n_el: usize) -> (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMEN
         col_ptr,
         row_idx,
     };
-    let positions = (0..n_el)
-        .map(|e| {
-            let mut pos = [PRESCRIBED; ELEMENT_DOFS * ELEMENT_DOFS];
-            for j in 0..ELEMENT_DOFS {
-                for i in 0..ELEMENT_DOFS {
-                    let free = |l: usize| (NODE_DOFS * e + l).checked_sub(FIRST_FREE);
-                    if let (Some(r), Some(c)) = (free(i), free(j)) {
-                        let p = pattern.position(r, c).expect("element entry in pattern");
-                        pos[j * ELEMENT_DOFS + i] = p as u32;
-                    }
+    let mut positions = Vec::new();
+    reserve(&mut positions, n_el, "the element matrices' positions")?;
+    positions.extend((0..n_el).map(|e| {
+        let mut pos = [PRESCRIBED; ELEMENT_DOFS * ELEMENT_DOFS];
+        for j in 0..ELEMENT_DOFS {
+            for i in 0..ELEMENT_DOFS {
+                let free = |l: usize| (NODE_DOFS * e + l).checked_sub(FIRST_FREE);
+                if let (Some(r), Some(c)) = (free(i), free(j)) {
+                    let p = pattern.position(r, c).expect("element entry in pattern");
+                    pos[j * ELEMENT_DOFS + i] = p as u32;
                 }
             }
-            pos
-        })
-        .collect();
-    (pattern, positions)
+        }
+        pos
+    }));
+    Ok((pattern, positions))
 }

@@ -123,7 +123,7 @@ fn buoyancy_reduces_the_hook_load() {
     let path = straight_path(0.0, 0.0);
     let (mut model, mut q) = uniform_model(&path, tube(od, id, l, Some(mass)), 47.5, params);
     let rest = vec![0.0; q.len()];
-    solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();
+    solve_statics(&mut model, 0.0, &mut q, &rest, 0.25, &mut |_| {}).unwrap();
     let zero = vec![0.0; q.len()];
     let hook = -model.top_reaction(&q, &zero, &zero)[2];
     let steel = std::f64::consts::PI / 4.0 * (od * od - id * id);

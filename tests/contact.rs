@@ -55,7 +55,7 @@ fn hertz_penetration_under_a_lateral_load() {
         for force in [500.0, 5000.0] {
             let (mut model, mut q, kb) = pressed_pipe(&path, force, weightless());
             let rest = vec![0.0; q.len()];
-            solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();
+            solve_statics(&mut model, 0.0, &mut q, &rest, 0.25, &mut |_| {}).unwrap();
             let state = tip_contact(&model);
             let delta = state.penetration;
             let p = ContactParams::default();
@@ -84,7 +84,7 @@ fn friction_torque_of_a_spinning_pipe() {
     for i in 0..model.string().nodes() {
         v[7 * i + 3] = omega;
     }
-    solve_statics(&mut model, 0.0, &mut q, &v, 0.25).unwrap();
+    solve_statics(&mut model, 0.0, &mut q, &v, 0.25, &mut |_| {}).unwrap();
     let state = tip_contact(&model);
     let mu = ContactParams::default().friction;
     let rp = 0.127 / 2.0;

@@ -25,7 +25,7 @@ fn cantilever_tip_deflection() {
             }
             let q0 = q.clone();
             let rest = vec![0.0; q.len()];
-            solve_statics(&mut model, 0.0, &mut q, &rest, 1.0).unwrap();
+            solve_statics(&mut model, 0.0, &mut q, &rest, 1.0, &mut |_| {}).unwrap();
             let defl = (node_position(&q, tip) - node_position(&q0, tip)).dot(&dir);
             let exact = force * l.powi(3) / (3.0 * ei);
             let err = (defl - exact).abs() / exact;
@@ -59,7 +59,7 @@ fn pure_bending_arc() {
         let mut model =
             model.with_nodal_moment(tip, f.normal2 * (std::f64::consts::PI * ej / (3.0 * l)));
         let rest = vec![0.0; q.len()];
-        solve_statics(&mut model, 0.0, &mut q, &rest, 0.1).unwrap();
+        solve_statics(&mut model, 0.0, &mut q, &rest, 0.1, &mut |_| {}).unwrap();
         errors.push((node_position(&q, tip) - exact).norm() / l);
     }
     eprintln!(
@@ -90,7 +90,7 @@ fn hanging_string_stretch_and_hook_load() {
     let tip = model.string().nodes() - 1;
     let q0 = q.clone();
     let rest = vec![0.0; q.len()];
-    solve_statics(&mut model, 0.0, &mut q, &rest, 0.25).unwrap();
+    solve_statics(&mut model, 0.0, &mut q, &rest, 0.25, &mut |_| {}).unwrap();
     let area = std::f64::consts::PI / 4.0 * (od * od - id * id);
     let w = mass * params.gravity;
     let stretch = node_position(&q, tip).z - node_position(&q0, tip).z;

@@ -17,6 +17,14 @@ pub const CATEGORIES: [&str; 5] = [
 /// Where log messages go: (status, category, message).
 pub type LogSink = Box<dyn FnMut(Status, &str, &str)>;
 
+/// Sends a message to the importer's logger if its category is switched on (or logAll is).
+fn emit(log: &mut LogSink, enabled: &[bool], status: Status, category: &str, msg: &str) {
+    let i = CATEGORIES.iter().position(|c| *c == category).unwrap_or(4);
+    if enabled[i] || enabled[4] {
+        log(status, category, msg);
+    }
+}
+
 /// The FMI calls whose phase the layer checks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[allow(missing_docs)] // the variants are the FMI functions of the same name
@@ -163,10 +171,14 @@ impl<M: Model> Instance<M> {
     }
 
     fn log(&mut self, status: Status, category: &str, msg: &str) {
-        let i = CATEGORIES.iter().position(|c| *c == category).unwrap_or(4);
-        if self.enabled[i] || self.enabled[4] {
-            (self.log)(status, category, msg);
-        }
+        emit(&mut self.log, &self.enabled, status, category, msg);
+    }
+
+    /// The model, and where its progress messages go (category logEvents) while it works.
+    fn model_and_progress(&mut self) -> (&mut M, impl FnMut(&str) + '_) {
+        let (log, enabled) = (&mut self.log, &self.enabled);
+        let progress = move |msg: &str| emit(log, enabled, Status::Ok, "logEvents", msg);
+        (&mut self.model, progress)
     }
 
     /// Logs an error (category logStatusError) and returns fmi2Error.
@@ -264,7 +276,10 @@ impl<M: Model> Instance<M> {
     /// fmi2ExitInitializationMode: the model's start state.
     pub fn exit_initialization(&mut self) -> Status {
         self.run(Call::ExitInitializationMode, |inst| {
-            inst.model.initialize()?;
+            {
+                let (model, mut progress) = inst.model_and_progress();
+                model.initialize(&mut progress)?;
+            }
             inst.phase = Phase::StepComplete;
             inst.event("initialized");
             Ok(())
@@ -335,7 +350,8 @@ impl<M: Model> Instance<M> {
             for (&r, out) in vrs.iter().zip(values.iter_mut()) {
                 let v = Self::lookup(r, kind)?;
                 if v.causality == Causality::Output && inst.phase == Phase::Initialization {
-                    inst.model.calculate_values()?;
+                    let (model, mut progress) = inst.model_and_progress();
+                    model.calculate_values(&mut progress)?;
                 }
                 *out = inst.model.number(v)?;
             }

@@ -190,12 +190,14 @@ pub trait Model: Sized + 'static {
     /// Sets a String parameter.
     fn set_string(&mut self, v: &Variable, text: &str) -> Result<(), Error>;
     /// Brings the outputs up to date in Initialization mode before they are read (the
-    /// Reference FMUs' `calculateValues`).
-    fn calculate_values(&mut self) -> Result<(), Error> {
+    /// Reference FMUs' `calculateValues`); a long computation reports its stages to
+    /// `progress` (logged in category logEvents).
+    fn calculate_values(&mut self, _progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
         Ok(())
     }
-    /// fmi2ExitInitializationMode: the run's start state from the values set.
-    fn initialize(&mut self) -> Result<(), Error>;
+    /// fmi2ExitInitializationMode: the run's start state from the values set; a long start
+    /// reports its stages to `progress` (logged in category logEvents).
+    fn initialize(&mut self, progress: &mut dyn FnMut(&str)) -> Result<(), Error>;
     /// fmi2DoStep from `t` by `h` (> 0). An [`Error::discard`] keeps the state at `t`.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error>;
     /// fmi2Terminate.

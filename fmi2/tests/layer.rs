@@ -154,7 +154,7 @@ impl Model for Lag {
         self.label = text.to_string();
         Ok(())
     }
-    fn initialize(&mut self) -> Result<(), Error> {
+    fn initialize(&mut self, _progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
         Ok(())
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {

@@ -125,14 +125,15 @@ impl Drillstring {
         Ok(sc)
     }
 
-    /// Builds the run (steady-drilling equilibrium) if it is not there yet.
-    fn build(&mut self) -> Result<(), Error> {
+    /// Builds the run (steady-drilling equilibrium) if it is not there yet, its stages
+    /// reported to `progress`.
+    fn build(&mut self, progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
         if self.sim.is_some() {
             return Ok(());
         }
         let sim = self
             .scenario()
-            .and_then(|sc| Simulation::from_scenario(&sc, &self.inputs))
+            .and_then(|sc| Simulation::from_scenario_reporting(&sc, &self.inputs, progress))
             .map_err(|e| Error::new(format!("initialization: {e}")))?;
         self.sensors = outputs::Sensors::at(&sim, |r| self.overrides[index(r)].unwrap_or(start(r)));
         self.sim = Some(sim);
@@ -245,12 +246,12 @@ impl fmi2::Model for Drillstring {
         Ok(())
     }
 
-    fn calculate_values(&mut self) -> Result<(), Error> {
-        self.build()
+    fn calculate_values(&mut self, progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
+        self.build(progress)
     }
 
-    fn initialize(&mut self) -> Result<(), Error> {
-        self.build()
+    fn initialize(&mut self, progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
+        self.build(progress)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
@@ -316,7 +317,7 @@ impl fmi2::Model for Drillstring {
         }
         match &s.run {
             Some(run) => {
-                self.build()?;
+                self.build(&mut |_| {})?;
                 if let Some(sim) = self.sim.as_mut() {
                     sim.restore(run)?;
                 }

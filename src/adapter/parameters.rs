@@ -44,6 +44,7 @@ fn slot(sc: &mut Scenario, r: u32) -> Option<&mut f64> {
         vr::BIT_ALPHA1 => &mut sc.bit.alpha1,
         vr::BIT_ALPHA2 => &mut sc.bit.alpha2,
         vr::MUD_DENSITY => &mut sc.mud.density,
+        vr::MEMORY_BUDGET => &mut sc.limits.memory_budget,
         vr::MAX_BLOCK_VELOCITY => &mut sc.feed.max_block_velocity,
         vr::SSI_WINDOW => &mut sc.feed.ssi_window,
         vr::FORMATION_DRILLABILITY => &mut sc.bit.drillability,

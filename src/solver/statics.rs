@@ -8,16 +8,20 @@ use crate::Error;
 
 /// Largest change of any coordinate in one Newton iteration (m or rad).
 const MAX_STEP: f64 = 0.5;
+/// Newton iterations between two progress reports within a load increment.
+const REPORT_EVERY: usize = 25;
 
 /// Solves the equilibrium of `model` at time t moving with velocities `v` (no acceleration),
 /// starting from (and writing to) `q`. The external loads are ramped from 0 to 1; an increment
-/// whose Newton iteration fails is cut. Returns the number of Newton iterations.
+/// whose Newton iteration fails is cut. Each increment's outcome, and every [`REPORT_EVERY`]th
+/// iteration's residual, goes to `report`. Returns the number of Newton iterations.
 pub fn solve_statics(
     model: &mut dyn Dynamics,
     t: f64,
     q: &mut [f64],
     v: &[f64],
     first_increment: f64,
+    report: &mut dyn FnMut(&str),
 ) -> Result<usize, Error> {
     let n = model.dofs();
     let ff = model.first_free();
@@ -35,8 +39,10 @@ pub fn solve_statics(
         let target = (lambda + inc).min(1.0);
         model.set_load_scale(target);
         let mut converged = false;
+        let (mut iterations, mut residual) = (0, f64::NAN);
         for _ in 0..100 {
             total += 1;
+            iterations += 1;
             model.begin_step(q);
             values.fill(0.0);
             model.evaluate(
@@ -56,6 +62,13 @@ pub fn solve_statics(
             );
             for (k, r) in rhs.iter_mut().enumerate() {
                 *r = -(inertia[ff + k] + forces[ff + k]);
+            }
+            residual = rhs.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            if iterations % REPORT_EVERY == 0 {
+                report(&format!(
+                    "statics: load {target:.4} of 1, iteration {iterations}: largest residual \
+                     force {residual:.3e} N"
+                ));
             }
             if rhs.iter().any(|x| !x.is_finite()) || lu.factor(&values).is_err() {
                 break;
@@ -81,6 +94,15 @@ pub fn solve_statics(
                 break;
             }
         }
+        report(&format!(
+            "statics: load {target:.4} of 1 {} after {iterations} iterations (largest residual \
+             force {residual:.3e} N; {total} in all)",
+            if converged {
+                "converged"
+            } else {
+                "not converged: the increment is cut"
+            }
+        ));
         if converged {
             lambda = target;
             good.copy_from_slice(q);

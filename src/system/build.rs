@@ -20,34 +20,12 @@ impl Model {
             .map(|s| Station::from_degrees(s.md, s.inc_deg, s.azi_deg))
             .collect();
         let path = WellPath::from_survey(&stations)?;
-        let sections: Vec<SectionSpec> = sc
-            .string
-            .iter()
-            .map(|s| SectionSpec {
-                name: s.name.clone(),
-                od: s.od,
-                id: s.id,
-                length: s.length,
-                mass_per_length: s.mass_per_length,
-                inertia_per_length: s.inertia_per_length,
-            })
-            .collect();
-        let material = Material {
-            youngs_modulus: sc.material.youngs_modulus,
-            poisson_ratio: sc.material.poisson_ratio,
-            density: sc.material.density,
-        };
         let string = DrillString::mesh(
-            &sections,
-            &material,
+            &sections(sc),
+            &material(sc),
             &path,
             sc.bit_depth,
-            &MeshRule {
-                max_element_length: sc.mesh.max_element_length,
-                max_frequency: sc.mesh.max_frequency,
-                return_decay: sc.mesh.return_decay,
-                damping: sc.damping.rayleigh_beta,
-            },
+            &mesh_rule(sc),
         )?;
         let q = string.reference_coordinates(&path);
         let hole = Hole::new(
@@ -122,6 +100,40 @@ impl Model {
             d.ssi_window = sc.feed.ssi_window;
         }
         Ok((model, q))
+    }
+}
+
+/// The scenario's string table as the mesh takes it.
+pub(crate) fn sections(sc: &Scenario) -> Vec<SectionSpec> {
+    sc.string
+        .iter()
+        .map(|s| SectionSpec {
+            name: s.name.clone(),
+            od: s.od,
+            id: s.id,
+            length: s.length,
+            mass_per_length: s.mass_per_length,
+            inertia_per_length: s.inertia_per_length,
+        })
+        .collect()
+}
+
+/// The scenario's pipe material.
+pub(crate) fn material(sc: &Scenario) -> Material {
+    Material {
+        youngs_modulus: sc.material.youngs_modulus,
+        poisson_ratio: sc.material.poisson_ratio,
+        density: sc.material.density,
+    }
+}
+
+/// The scenario's mesh rule (docs/physics.md, "The mesh"), damped by its β_k.
+pub(crate) fn mesh_rule(sc: &Scenario) -> MeshRule {
+    MeshRule {
+        max_element_length: sc.mesh.max_element_length,
+        max_frequency: sc.mesh.max_frequency,
+        return_decay: sc.mesh.return_decay,
+        damping: sc.damping.rayleigh_beta,
     }
 }
 

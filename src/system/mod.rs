@@ -11,7 +11,7 @@
 
 #![deny(missing_docs)]
 
-mod build;
+pub(crate) mod build;
 mod loads;
 mod start;
 

@@ -30,7 +30,13 @@ impl Model {
     /// stretched by the soft-string tension of steady drilling so that the bit rests on bottom
     /// with the steady WOB, untwisted, every velocity zero; from t = 0 the top drive turns at
     /// its speed and the feed runs at the steady ROP.
-    pub fn initial_state(&mut self, how: StartKind, q: &mut [f64]) -> Result<Vec<f64>, Error> {
+    /// The statics' progress goes to `report`.
+    pub fn initial_state(
+        &mut self,
+        how: StartKind,
+        q: &mut [f64],
+        report: &mut dyn FnMut(&str),
+    ) -> Result<Vec<f64>, Error> {
         self.steady_drilling()?;
         let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
         self.soft_string_guess(q);
@@ -45,7 +51,7 @@ impl Model {
                 let search = self.contact.as_mut().map(|c| {
                     std::mem::replace(&mut c.params.ellipse_search, EllipseSearch::Nearest)
                 });
-                let statics = solver::solve_statics(self, 0.0, q, &v, 1.0);
+                let statics = solver::solve_statics(self, 0.0, q, &v, 1.0, report);
                 if let (Some(c), Some(search)) = (self.contact.as_mut(), search) {
                     c.params.ellipse_search = search;
                 }

@@ -130,7 +130,7 @@ impl fmi2::Model for TopDriveModel {
         Ok(())
     }
 
-    fn initialize(&mut self) -> Result<(), Error> {
+    fn initialize(&mut self, _progress: &mut dyn FnMut(&str)) -> Result<(), Error> {
         self.drive = Some(TopDrive::steady(
             self.tuning,
             self.setpoint,

@@ -343,7 +343,7 @@ block!(
         /// The elements' torsional cut-off (Hz; 0: equal elements of `max_element_length` per
         /// section): every element at most √3 c/(π f) long
         /// ([`MeshRule`](crate::string::MeshRule)).
-        max_frequency: f64 = 75.0,
+        max_frequency: f64 = 150.0,
         /// With N > 0, the elements grow with the distance from the bit so far that a wave the
         /// grading reflects loses N e-folds to the damping before it is back (1; 0: no grading).
         return_decay: f64 = 0.0,

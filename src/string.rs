@@ -313,6 +313,10 @@ impl DrillString {
                 node_md.push(md);
             }
         }
+        // The sum of the lengths may miss the bit by rounding; the bit is where it was asked.
+        if let Some(last) = node_md.last_mut() {
+            *last = bit_md;
+        }
         let (pattern, positions) = chain_pattern(elements.len())?;
         let top = path.at(node_md[0]);
         Ok(DrillString {

@@ -54,6 +54,12 @@ pub trait Dynamics {
     fn first_free(&self) -> usize;
     /// Pattern of the iteration matrix over the free coordinates.
     fn pattern(&self) -> &SparsePattern;
+    /// Whether coordinate `i` is a rotation whose equation is nearly linear (a twist), which
+    /// statics' damped Newton lets move freely: clamping a kilometre string's tens of radians
+    /// of twist to the lateral motion's step would crawl.
+    fn is_free_rotation(&self, _i: usize) -> bool {
+        false
+    }
     /// Writes the prescribed coordinates, velocities and accelerations at time `t + h`, given
     /// the state at `t` in the same slots.
     fn drive(&self, t: f64, h: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]);

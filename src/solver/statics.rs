@@ -74,8 +74,13 @@ pub fn solve_statics(
                 break;
             }
             lu.solve(&mut rhs);
-            // Damped Newton: no coordinate moves more than MAX_STEP in one iteration.
-            let big = rhs.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            // Damped Newton: no coordinate but the twists moves more than MAX_STEP in one
+            // iteration.
+            let big = rhs
+                .iter()
+                .enumerate()
+                .filter(|&(k, _)| !model.is_free_rotation(ff + k))
+                .fold(0.0_f64, |a, (_, x)| a.max(x.abs()));
             if big > MAX_STEP {
                 rhs.iter_mut().for_each(|x| *x *= MAX_STEP / big);
             }

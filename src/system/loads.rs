@@ -4,7 +4,7 @@
 //! the model's energies and the top drive's reaction.
 
 use super::{Model, StringParams};
-use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS};
+use crate::beam::{ELEMENT_DOFS, ElementMatrix, NODE_DOFS, THETA};
 use crate::bit::BitLoad;
 use crate::solver::{Dynamics, SparsePattern, StepEnd, Tangent};
 use crate::string::{DrillString, FIRST_FREE};
@@ -187,6 +187,10 @@ impl Dynamics for Model {
 
     fn pattern(&self) -> &SparsePattern {
         self.string.pattern()
+    }
+
+    fn is_free_rotation(&self, i: usize) -> bool {
+        i % NODE_DOFS == THETA[0]
     }
 
     fn drive(&self, _t: f64, h: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {

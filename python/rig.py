@@ -1,8 +1,9 @@
 """The rig: TopDrive.fmu turning Drillstring.fmu, one run per top-drive controller, through
-libcosim (rig/OspSystemStructure.xml, the default) or fmpy.ssp (rig/rig.ssp). Prints the
-stick-slip table and plots bit speed, surface torque and the stick-slip index per controller.
+libcosim (rig/OspSystemStructure.xml, the default), fmpy.ssp or Ecos (both rig/rig.ssp). Prints
+the stick-slip table and plots bit speed, surface torque and the stick-slip index per controller.
 
-    .venv/bin/python python/rig.py [--rpm 30] [--stop 60] [--master libcosim|fmpy] [--out out/rig]
+    .venv/bin/python python/rig.py [--rpm 30] [--stop 60] [--master libcosim|fmpy|ecos]
+        [--out out/rig]
 
 Build the FMUs and rig.ssp first: cargo run --release -p fmu.
 
@@ -15,12 +16,12 @@ stick-slip (periods of 10 s and more).
 
 import argparse
 import pathlib
+import shutil
 import time
 
 import numpy as np
-from fmpy import read_model_description
+from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
-from fmpy import extract
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DRILLSTRING = ROOT / "Drillstring.fmu"
@@ -31,6 +32,9 @@ CONTROLLERS = ["stiff_pi", "soft_torque", "ztorque"]
 # The recorded signals and the FMU each comes from.
 SIGNALS = {"bit_angular_velocity": "Drillstring", "surface_torque": "Drillstring",
            "stick_slip_index": "Drillstring", "top_drive_speed": "TopDrive", "motor_torque": "TopDrive"}
+# The rig's connections, (component, output, component, input), for run_reference.
+CONNECTIONS = [("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
+               ("Drillstring", "surface_torque", "TopDrive", "surface_torque")]
 
 
 def rpm(x):
@@ -73,19 +77,47 @@ def running_mean(t, w, width=1.0):
     return t[n - 1:], (c[n:] - c[:-n]) / n
 
 
-def run_fmpy(controller, speed, torque0, stop, step, ssp=SSP):
-    """One rig run in fmpy.ssp from rig.ssp, its operating point set by its parameter set."""
-    from fmpy.ssp import simulation as sim
+def point(controller, speed, torque0):
+    """An operating point as the runners take it: {"Component.variable": value}."""
+    return {"TopDrive.controller": controller, "TopDrive.speed_setpoint": speed,
+            "TopDrive.surface_torque": torque0, "Drillstring.top_drive_speed": speed}
+
+
+def operating_point(ssp=SSP):
+    """rig.ssp's operating point as its Components bind it: the parameter set's name and the
+    values, as point() gives them."""
     from fmpy.ssp.ssd import read_ssd
 
-    ssd = read_ssd(str(ssp))
-    params = ssd.system.parameterBindings[0].parameterValues[0]
-    values = {"TopDrive.controller": controller, "TopDrive.speed_setpoint": speed,
-              "TopDrive.surface_torque": torque0, "Drillstring.top_drive_speed": speed}
-    for p in params.parameters:
-        p.value = values.get(p.name, p.value)
-    # fmpy.ssp 0.3.32 sets Real, Integer and Boolean parameters only; the controller is a String.
-    set_value = sim.set_value
+    names, values = set(), {}
+    for c in read_ssd(str(ssp)).system.elements:
+        for s in (s for b in c.parameterBindings for s in b.parameterValues):
+            names.add(s.name)
+            values.update({f"{c.name}.{p.name}": float(p.value) if p.type == "Real" else p.value
+                           for p in s.parameters})
+    (name,) = names
+    return name, values
+
+
+def table(rows, step):
+    """The recorded signals of the steps' end points: rows of SIGNALS' values, one per step."""
+    out = {"time": step * np.arange(1, len(rows) + 1)}
+    out.update(dict(zip(SIGNALS, np.array(rows).T)))
+    return out
+
+
+def run_fmpy(stop, step, values=None, ssp=SSP):
+    """One rig run in fmpy.ssp from rig.ssp: its operating point, any of it replaced by `values`
+    (as point() gives them)."""
+    from fmpy.ssp import simulation as sim
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    # fmpy.ssp 0.3.32 applies only the parameter set its caller passes, by dotted names, and none
+    # of a Component's bindings; the set is built from those.
+    name, bound = operating_point(ssp)
+    values = {**bound, **(values or {})}
+    params = ParameterSet(name=name, parameters=[Parameter(name=k, value=v) for k, v in values.items()])
+    # It sets Real, Integer and Boolean parameters only; the controller is a String.
+    set_value, instantiate = sim.set_value, sim.instantiate_fmu
 
     def set_value_or_string(component, name, value):
         variable = component.variables[name]
@@ -94,67 +126,126 @@ def run_fmpy(controller, speed, torque0, stop, step, ssp=SSP):
         else:
             set_value(component, name, value)
 
-    sim.set_value = set_value_or_string
+    # It starts every connector at 0, so its first step would hold the string's top still and
+    # unload the drive (the 20 s bit-speed mean 12 % off). Each input connector starts at its
+    # bound value instead: what libcosim and Ecos pass it during initialization, from the
+    # connected output, to the rounding of the bound torque.
+    def instantiate_with_inputs(component, *args, **kwargs):
+        instantiate(component, *args, **kwargs)
+        for c in component.connectors:
+            if c.kind == "input":
+                c.value = values.get(f"{component.name}.{c.name}", c.value)
+
+    sim.set_value, sim.instantiate_fmu = set_value_or_string, instantiate_with_inputs
     try:
         r = sim.simulate_ssp(str(ssp), stop_time=stop, step_size=step, parameter_set=params)
     finally:
-        sim.set_value = set_value
+        sim.set_value, sim.instantiate_fmu = set_value, instantiate
     # fmpy.ssp's row at time t holds the outputs after the step from t; its loop, on a summed
     # time, may take one step more than stop/step.
-    r = r[:int(round(stop / step))]
-    out = {"time": r["time"] + step}
-    out.update({name: np.array(r[f"{fmu}.{name}"]) for name, fmu in SIGNALS.items()})
-    return out
+    r = r[:round(stop / step)]
+    return table(np.array([r[f"{fmu}.{name}"] for name, fmu in SIGNALS.items()]).T, step)
 
 
-def run_libcosim(controller, speed, torque0, stop, step, osp=OSP, fmpy_start=False):
-    """One rig run in libcosim from OspSystemStructure.xml. With `fmpy_start`, the first step
-    sees the inputs fmpy.ssp gives it (every connected input 0), so the two masters run the
-    same computation."""
-    from libcosimpy.CosimEnums import CosimVariableType
+def run_libcosim(stop, step, values=None, config=OSP):
+    """One rig run in libcosim from `config`, OspSystemStructure.xml or rig.ssp: its operating
+    point, any of it replaced by `values` (as point() gives them)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    ex = CosimExecution.from_osp_config_file(str(osp))
-    ds = ex.slave_index_from_instance_name("Drillstring")
-    td = ex.slave_index_from_instance_name("TopDrive")
-    dv, tv = vrs(DRILLSTRING), vrs(TOPDRIVE)
-    ex.string_initial_value(td, tv["controller"], controller)
-    ex.real_initial_value(td, tv["speed_setpoint"], speed)
-    ex.real_initial_value(td, tv["surface_torque"], torque0)
-    ex.real_initial_value(ds, dv["top_drive_speed"], speed)
+    config = pathlib.Path(config)
+    if config.suffix == ".ssp":
+        # libcosimpy takes this step in integer nanoseconds (0.01 would be 0, and fail).
+        ex = CosimExecution.from_ssp_file(str(config), round(step * 1e9))
+    else:
+        ex = CosimExecution.from_osp_config_file(str(config))
+    index = {c: ex.slave_index_from_instance_name(c) for c in ("Drillstring", "TopDrive")}
+    vr = {c: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for c, i in index.items()}
+    for key, x in (values or {}).items():
+        c, name = key.split(".")
+        set_initial = ex.string_initial_value if isinstance(x, str) else ex.real_initial_value
+        set_initial(index[c], vr[c][name], x)
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
-    manipulator = CosimManipulator.create_override()
-    ex.add_manipulator(manipulator)
-    n = int(round(stop / step))
     rows = []
-    for k in range(n):
-        if fmpy_start and k == 0:
-            manipulator.slave_real_values(ds, [dv["top_drive_speed"]], [0.0])
-            manipulator.slave_real_values(td, [tv["surface_torque"]], [0.0])
+    for k in range(round(stop / step)):
         assert ex.step(), f"libcosim step {k} failed"
-        if fmpy_start and k == 0:
-            manipulator.reset_variables(ds, CosimVariableType.REAL, [dv["top_drive_speed"]])
-            manipulator.reset_variables(td, CosimVariableType.REAL, [tv["surface_torque"]])
-        rows.append([obs.last_real_values(ds if fmu == "Drillstring" else td,
-                                          [(dv if fmu == "Drillstring" else tv)[name]])[0]
-                     for name, fmu in SIGNALS.items()])
-    out = {"time": step * np.arange(1, n + 1)}
-    out.update(dict(zip(SIGNALS, np.array(rows).T)))
-    return out
+        rows.append([obs.last_real_values(index[fmu], [vr[fmu][name]])[0] for name, fmu in SIGNALS.items()])
+    return table(rows, step)
+
+
+def run_ecos(stop, step, values=None, ssp=SSP):
+    """One rig run in Ecos (ecospy) from rig.ssp: its operating point, any of it replaced by
+    `values` (as point() gives them)."""
+    from ecospy import EcosSimulation
+
+    pset, bound = operating_point(ssp)
+    rows = []
+    with EcosSimulation(ssp_path=str(ssp), step_size=step) as sim:
+        if values:
+            # Ecos applies a parameter set at initialization, over any value set before it: the
+            # whole point is set here instead.
+            for key, x in {**bound, **values}.items():
+                (sim.set_string if isinstance(x, str) else sim.set_real)(key.replace(".", "::"), x)
+            sim.init()
+        else:
+            # Without the set's name Ecos applies none of the bindings: the FMUs' defaults, 60 rpm.
+            sim.init(parameter_set=pset)
+        for _ in range(round(stop / step)):
+            sim.step()
+            rows.append([sim.get_real(f"{fmu}::{name}") for name, fmu in SIGNALS.items()])
+        sim.terminate()
+    return table(rows, step)
+
+
+def run_reference(values, stop, step):
+    """One rig run in this module's own master loop, from `values` (as point() gives them) and
+    no system file: each FMU started at its values, then every step both FMUs step from t with
+    the inputs their partner's outputs had at t (libcosim's and Ecos' fixed-step scheme)."""
+    slaves = {}
+    for c, fmu in (("TopDrive", TOPDRIVE), ("Drillstring", DRILLSTRING)):
+        md = read_model_description(str(fmu))
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=c)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        slaves[c] = s, vrs(fmu)
+    for key, x in values.items():
+        s, vr = slaves[key.split(".")[0]]
+        (s.setString if isinstance(x, str) else s.setReal)([vr[key.split(".")[1]]], [x])
+    for s, _ in slaves.values():
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+
+    def get(c, name):
+        s, vr = slaves[c]
+        return s.getReal([vr[name]])[0]
+
+    rows = []
+    for k in range(round(stop / step)):
+        inputs = [(b, y, get(a, x)) for a, x, b, y in CONNECTIONS]
+        for b, y, x in inputs:
+            slaves[b][0].setReal([slaves[b][1][y]], [x])
+        for s, _ in slaves.values():
+            s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+        rows.append([get(fmu, name) for name, fmu in SIGNALS.items()])
+    for s, _ in slaves.values():
+        s.terminate()
+        s.freeInstance()
+        shutil.rmtree(s.unzipDirectory, ignore_errors=True)
+    return table(rows, step)
+
+
+MASTERS = {"libcosim": run_libcosim, "fmpy": run_fmpy, "ecos": run_ecos}
 
 
 def run(controller, rpm_value, stop, step, master, torque0=None):
     speed = rpm(rpm_value)
     if torque0 is None:
         torque0 = steady_surface_torque(speed)
-    if master == "fmpy":
-        return run_fmpy(controller, speed, torque0, stop, step)
-    return run_libcosim(controller, speed, torque0, stop, step)
+    return MASTERS[master](stop, step, point(controller, speed, torque0))
 
 
 def main():
@@ -163,7 +254,7 @@ def main():
     ap.add_argument("--stop", type=float, default=60.0, help="simulated time (s)")
     ap.add_argument("--step", type=float, default=0.01, help="communication step (s)")
     ap.add_argument("--window", type=float, default=20.0, help="SSI window at the end (s)")
-    ap.add_argument("--master", choices=["libcosim", "fmpy"], default="libcosim")
+    ap.add_argument("--master", choices=list(MASTERS), default="libcosim")
     ap.add_argument("--controllers", default=",".join(CONTROLLERS))
     ap.add_argument("--out", default="out/rig", help="directory for rig.csv and rig.png")
     ap.add_argument("--figure", default=None, help="also save the figure here (e.g. docs/figures/rig.png)")

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- The rig for libcosim (libcosimpy: CosimExecution.from_osp_config_file): the same two FMUs, connections and operating point as SystemStructure.ssd. The FMUs are the packager's, in the workspace root. -->
+<!-- Written by the packager (cargo run -p fmu) from fmu/src/rig.rs, the one description of the rig: edit that, not this file. -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
   <StartTime>0.0</StartTime>
   <BaseStepSize>0.01</BaseStepSize>
@@ -19,13 +19,9 @@
     </Simulator>
   </Simulators>
   <Connections>
-    <VariableConnection>
-      <Variable simulator="TopDrive" name="top_drive_speed"/>
-      <Variable simulator="Drillstring" name="top_drive_speed"/>
-    </VariableConnection>
-    <VariableConnection>
-      <Variable simulator="Drillstring" name="surface_torque"/>
-      <Variable simulator="TopDrive" name="surface_torque"/>
-    </VariableConnection>
+    <VariableGroupConnection>
+      <VariableGroup simulator="TopDrive" name="quill"/>
+      <VariableGroup simulator="Drillstring" name="top"/>
+    </VariableGroupConnection>
   </Connections>
 </OspSystemStructure>

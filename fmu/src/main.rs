@@ -6,11 +6,17 @@
 //!   documentation/index.html.
 //!
 //! Each documentation page is the FMU's prose (documentation.html next to its
-//! modelDescription.xml) and its variable table, generated from the XML. Then rig/rig.ssp:
-//! rig/SystemStructure.ssd with both FMUs in its resources/.
+//! modelDescription.xml) and its variable table, generated from the XML. Then the rig, from the
+//! one description in rig.rs, checked against both model descriptions before anything is written:
+//! rig/SystemStructure.ssd, rig/rig.ssp (that SSD with both FMUs in its resources/),
+//! rig/OspSystemStructure.xml and next to it the OSP-IS model descriptions
+//! (`rig/<Model>_OspModelDescription.xml`, hand-written in the workspace's rig/).
 //!
 //! cargo run --release -p fmu [output directory, default the workspace root]
 
+mod rig;
+
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -71,11 +77,18 @@ fn run() -> Result<(), String> {
     }
     let target =
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
-    let mut rig = vec![(
-        "SystemStructure.ssd".to_string(),
-        std::fs::read(root.join("rig/SystemStructure.ssd"))
-            .map_err(|e| format!("rig/SystemStructure.ssd: {e}"))?,
-    )];
+    let mut mds = BTreeMap::new();
+    let mut omds = BTreeMap::new();
+    for f in &FMUS {
+        let xml = read(&root.join(f.description_dir).join("modelDescription.xml"))?;
+        mds.insert(f.identifier.to_string(), fmi2_codegen::parse(&xml)?);
+        let omd = format!("rig/{}_OspModelDescription.xml", f.identifier);
+        omds.insert(f.identifier.to_string(), read(&root.join(omd))?);
+    }
+    let ssd = rig::ssd(&mds)?;
+    let osp = rig::osp();
+    rig::check(&ssd, &osp, &omds, &mds).map_err(|e| format!("the rig's files: {e}"))?;
+    let mut rig = vec![("SystemStructure.ssd".to_string(), ssd.clone().into_bytes())];
     for f in &FMUS {
         let out = out_dir.join(format!("{}.fmu", f.identifier));
         let files = contents(f, &root, &target)?;
@@ -84,10 +97,24 @@ fn run() -> Result<(), String> {
         let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         rig.push((format!("resources/{}.fmu", f.identifier), fmu));
     }
-    let out = out_dir.join("rig/rig.ssp");
-    std::fs::create_dir_all(out_dir.join("rig")).map_err(|e| format!("rig/: {e}"))?;
-    write_zip(&out, &rig)?;
-    println!("wrote {}", out.display());
+    let dir = out_dir.join("rig");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("rig/: {e}"))?;
+    write_zip(&dir.join("rig.ssp"), &rig)?;
+    let mut files = vec![
+        ("SystemStructure.ssd".to_string(), ssd),
+        ("OspSystemStructure.xml".to_string(), osp),
+    ];
+    // libcosim looks for <Model>_OspModelDescription.xml next to the FMU, then next to the
+    // OspSystemStructure.xml.
+    files.extend(
+        omds.into_iter()
+            .map(|(id, text)| (format!("{id}_OspModelDescription.xml"), text)),
+    );
+    for (name, text) in files {
+        let p = dir.join(name);
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    println!("wrote {}: rig.ssp, its SSD, the OSP files", dir.display());
     Ok(())
 }
 

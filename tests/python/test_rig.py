@@ -75,10 +75,8 @@ def torque0(fmu_path):
 def test_fmpy_ssp_and_libcosim_agree(fmu_path, topdrive_path, torque0, controller):
     assert rig.SSP.exists(), "build it first: cargo run --release -p fmu"
     speed, stop, step = rig.rpm(30), 3.0, 0.01
-    a = rig.run_fmpy(controller, speed, torque0, stop, step)
-    # libcosim given fmpy.ssp's first step (it feeds 0 to every connected input), so that the two
-    # masters compute the same co-simulation.
-    b = rig.run_libcosim(controller, speed, torque0, stop, step, fmpy_start=True)
+    a = rig.run_fmpy(stop, step, rig.point(controller, speed, torque0))
+    b = rig.run_libcosim(stop, step, rig.point(controller, speed, torque0))
     assert len(a["time"]) == len(b["time"]) == 300
     np.testing.assert_allclose(a["time"], b["time"], rtol=0, atol=1e-9)
     w_a, w_b = a["bit_angular_velocity"], b["bit_angular_velocity"]
@@ -92,8 +90,8 @@ def test_fmpy_ssp_and_libcosim_agree(fmu_path, topdrive_path, torque0, controlle
 
 def test_ztorque_at_least_halves_the_stick_slip_of_the_stiff_pi(torque0):
     """The shortened version of docs/rig.md's table: 30 rpm, 100 kN, 25 s, the SSI over the
-    last 10 s, of the bit speed and of its running 1 s mean (which leaves out the string's
-    ~50 Hz vibration at the bit that no top drive reaches, docs/rig.md)."""
+    last 10 s, of the bit speed and of its running 1 s mean (the two agree on the converged
+    mesh: no high-frequency vibration is left at the bit, docs/convergence.md)."""
     raw, mean = {}, {}
     for c in ("stiff_pi", "ztorque"):
         r = rig.run(c, 30.0, 25.0, 0.01, "libcosim", torque0)
@@ -103,4 +101,4 @@ def test_ztorque_at_least_halves_the_stick_slip_of_the_stiff_pi(torque0):
     print("SSI", raw, "of the 1 s mean", mean)
     assert raw["stiff_pi"] > 0.5 and mean["stiff_pi"] > 0.5, (raw, mean)
     assert mean["ztorque"] < 0.5 * mean["stiff_pi"], mean
-    assert raw["ztorque"] < raw["stiff_pi"], raw
+    assert raw["ztorque"] < 0.5 * raw["stiff_pi"], raw

@@ -1,0 +1,536 @@
+//! The rig's system files, written from one description of the rig (the constants below):
+//! rig/SystemStructure.ssd (zipped with both FMUs into rig/rig.ssp) and
+//! rig/OspSystemStructure.xml. [`check`] reads them back, with the hand-written OSP-IS model
+//! descriptions (`rig/<Model>_OspModelDescription.xml`), against the FMUs' modelDescription.xml.
+//! It exists because no engine reports a name it cannot resolve: fmpy.ssp, Ecos and libcosim
+//! skip an unknown parameter (at most with a warning), and libcosim connects nothing for an
+//! unknown variable group.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+use fmi2_codegen::{Description, Var};
+
+/// A start value of the operating point.
+#[derive(Clone, Copy, Debug)]
+enum Value {
+    Real(f64),
+    String(&'static str),
+}
+
+/// The name of the operating point's parameter set: Ecos applies a Component's bindings only
+/// when it is initialized with their set's name.
+const OPERATING_POINT: &str = "30rpm";
+
+/// The components, in the files' order; each is the FMU of the same identifier.
+const COMPONENTS: [&str; 2] = ["TopDrive", "Drillstring"];
+
+/// The operating point, (component, variable, value): the stiff PI at 30 rpm, the string started
+/// at that speed, and the drive's torque started at the string's steady surface torque there
+/// (what python/rig.py's steady_surface_torque reads from the string; tests/python/test_engines.py
+/// checks the value).
+const PARAMETERS: [(&str, &str, Value); 4] = [
+    ("TopDrive", "controller", Value::String("stiff_pi")),
+    ("TopDrive", "speed_setpoint", Value::Real(PI)),
+    ("TopDrive", "surface_torque", Value::Real(6733.0)),
+    ("Drillstring", "top_drive_speed", Value::Real(PI)),
+];
+
+/// The connections, (component, output, component, input): speed down, torque back.
+#[rustfmt::skip]
+const CONNECTIONS: [(&str, &str, &str, &str); 2] = [
+    ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
+    ("Drillstring", "surface_torque", "TopDrive", "surface_torque"),
+];
+
+/// The outputs declared as connectors besides the connected ones: fmpy.ssp records connectors
+/// only.
+const RECORDED: [(&str, &str); 3] = [
+    ("TopDrive", "motor_torque"),
+    ("Drillstring", "bit_angular_velocity"),
+    ("Drillstring", "stick_slip_index"),
+];
+
+/// The angular mechanical ports (torque, angular velocity) of the coupling, (simulator, variable
+/// group of its OSP-IS model description): OspSystemStructure.xml connects these two.
+const PORTS: [(&str, &str); 2] = [("TopDrive", "quill"), ("Drillstring", "top")];
+
+/// The communication step of OspSystemStructure.xml and of the SSD's OSP annotation (libcosim).
+const STEP: f64 = 0.01;
+
+// No "--" in an XML comment: hence `cargo run -p fmu`.
+const HEADER: &str = "<!-- Written by the packager (cargo run -p fmu) from fmu/src/rig.rs, the one \
+description of the rig: edit that, not this file. -->";
+
+fn variable<'a>(md: &'a Description, name: &str) -> Result<&'a Var, String> {
+    md.variables
+        .iter()
+        .find(|v| v.name == name)
+        .ok_or_else(|| format!("{}: no variable `{name}`", md.model_identifier))
+}
+
+fn value_xml(prefix: &str, v: Value) -> String {
+    match v {
+        Value::Real(x) => format!("<{prefix}Real value=\"{x}\"/>"),
+        Value::String(s) => format!("<{prefix}String value=\"{s}\"/>"),
+    }
+}
+
+/// SystemStructure.ssd. Each Component binds its own variables by their own names (Ecos reads
+/// bindings on Components only). Its connectors are the connected and the recorded variables and
+/// the bound parameters, each of the kind of its causality (SSP asks for that); a bound input that
+/// is not connected (`speed_setpoint`) is no connector, because fmpy.ssp feeds every input
+/// connector its connection's value, 0 when there is none, at every step.
+pub fn ssd(mds: &BTreeMap<String, Description>) -> Result<String, String> {
+    let mut s = String::new();
+    writeln!(s, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(s, "{HEADER}").unwrap();
+    writeln!(
+        s,
+        r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="rig">
+  <ssd:System name="rig">
+    <ssd:Elements>"#
+    )
+    .unwrap();
+    for c in COMPONENTS {
+        let md = &mds[c];
+        let mut names: Vec<&str> = Vec::new();
+        let bound_parameters = PARAMETERS
+            .iter()
+            .filter(|p| p.0 == c)
+            .map(|p| p.1)
+            .filter(|n| variable(md, n).is_ok_and(|v| v.causality == "parameter"));
+        let connected = CONNECTIONS
+            .iter()
+            .flat_map(|k| [(k.0, k.1), (k.2, k.3)])
+            .filter(|e| e.0 == c)
+            .map(|e| e.1);
+        let recorded = RECORDED.iter().filter(|r| r.0 == c).map(|r| r.1);
+        for n in bound_parameters.chain(connected).chain(recorded) {
+            if !names.contains(&n) {
+                names.push(n);
+            }
+        }
+        writeln!(
+            s,
+            r#"      <ssd:Component name="{c}" source="resources/{c}.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>"#
+        )
+        .unwrap();
+        for n in names {
+            let v = variable(md, n)?;
+            writeln!(
+                s,
+                r#"          <ssd:Connector name="{n}" kind="{}"><ssc:{}/></ssd:Connector>"#,
+                v.causality, v.kind
+            )
+            .unwrap();
+        }
+        writeln!(
+            s,
+            r#"        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="{OPERATING_POINT}">
+                <ssv:Parameters>"#
+        )
+        .unwrap();
+        for (_, n, v) in PARAMETERS.iter().filter(|p| p.0 == c) {
+            writeln!(
+                s,
+                r#"                  <ssv:Parameter name="{n}">{}</ssv:Parameter>"#,
+                value_xml("ssv:", *v)
+            )
+            .unwrap();
+        }
+        writeln!(
+            s,
+            r#"                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>"#
+        )
+        .unwrap();
+    }
+    writeln!(s, "    </ssd:Elements>\n    <ssd:Connections>").unwrap();
+    for (a, x, b, y) in CONNECTIONS {
+        writeln!(
+            s,
+            r#"      <ssd:Connection startElement="{a}" startConnector="{x}" endElement="{b}" endConnector="{y}"/>"#
+        )
+        .unwrap();
+    }
+    // The annotation gives libcosim's SSP loader its algorithm; fmpy.ssp and Ecos take the step
+    // from the caller (SSP 1.0 has no step size).
+    writeln!(
+        s,
+        r#"    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="60">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{STEP}"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>"#
+    )
+    .unwrap();
+    Ok(s)
+}
+
+/// OspSystemStructure.xml: the same operating point as initial values, the FMUs from the
+/// packager's output directory (rig/..), and the coupling as one connection of the two ports.
+pub fn osp() -> String {
+    let mut s = String::new();
+    writeln!(s, r#"<?xml version="1.0" encoding="utf-8"?>"#).unwrap();
+    writeln!(s, "{HEADER}").unwrap();
+    writeln!(
+        s,
+        r#"<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
+  <StartTime>0.0</StartTime>
+  <BaseStepSize>{STEP}</BaseStepSize>
+  <Algorithm>fixedStep</Algorithm>
+  <Simulators>"#
+    )
+    .unwrap();
+    for c in COMPONENTS {
+        writeln!(
+            s,
+            r#"    <Simulator name="{c}" source="../{c}.fmu">
+      <InitialValues>"#
+        )
+        .unwrap();
+        for (_, n, v) in PARAMETERS.iter().filter(|p| p.0 == c) {
+            writeln!(
+                s,
+                r#"        <InitialValue variable="{n}">{}</InitialValue>"#,
+                value_xml("", *v)
+            )
+            .unwrap();
+        }
+        writeln!(s, "      </InitialValues>\n    </Simulator>").unwrap();
+    }
+    let [(a, x), (b, y)] = PORTS;
+    writeln!(
+        s,
+        r#"  </Simulators>
+  <Connections>
+    <VariableGroupConnection>
+      <VariableGroup simulator="{a}" name="{x}"/>
+      <VariableGroup simulator="{b}" name="{y}"/>
+    </VariableGroupConnection>
+  </Connections>
+</OspSystemStructure>"#
+    )
+    .unwrap();
+    s
+}
+
+/// The FMU a `source` names: its file stem (resources/TopDrive.fmu, ../TopDrive.fmu).
+fn fmu_of<'a>(
+    source: &str,
+    mds: &'a BTreeMap<String, Description>,
+) -> Result<&'a Description, String> {
+    let stem = std::path::Path::new(source)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("");
+    mds.get(stem)
+        .ok_or_else(|| format!("source {source}: not one of the workspace's FMUs"))
+}
+
+/// A start value the engines set: a parameter or an input of the type the FMU declares.
+fn settable(md: &Description, name: &str, ty: &str) -> Result<(), String> {
+    let v = variable(md, name)?;
+    if v.causality != "parameter" && v.causality != "input" {
+        return Err(format!(
+            "{}.{name}: {} cannot be set",
+            md.model_identifier, v.causality
+        ));
+    }
+    if v.kind != ty {
+        return Err(format!(
+            "{}.{name}: {ty} given, the FMU's is {}",
+            md.model_identifier, v.kind
+        ));
+    }
+    Ok(())
+}
+
+/// The start values a document sets, (component, variable) → (type, value), from the value
+/// elements under `node` (ssv:Parameter or InitialValue, their name attribute `name_attr`).
+fn values(
+    node: roxmltree::Node,
+    tag: &str,
+    name_attr: &str,
+    component: &str,
+    md: &Description,
+    out: &mut BTreeMap<(String, String), (String, String)>,
+) -> Result<(), String> {
+    for p in node.descendants().filter(|n| n.has_tag_name(tag)) {
+        let name = p.attribute(name_attr).unwrap_or("");
+        let ty = p.first_element_child().ok_or("a value without type")?;
+        let ty_name = ty.tag_name().name();
+        settable(md, name, ty_name)?;
+        let value = ty.attribute("value").unwrap_or("").to_string();
+        out.insert(
+            (component.to_string(), name.to_string()),
+            (ty_name.to_string(), value),
+        );
+    }
+    Ok(())
+}
+
+/// The variable pairs a connection of two OSP-IS variable groups makes, as libcosim makes them:
+/// the groups' variables in order, the nested groups in order; (output, input) by causality.
+fn group_pairs(
+    a: (&str, roxmltree::Node),
+    b: (&str, roxmltree::Node),
+    mds: &BTreeMap<String, Description>,
+    out: &mut BTreeSet<(String, String, String, String)>,
+) -> Result<(), String> {
+    let vars = |g: roxmltree::Node| -> Vec<String> {
+        g.children()
+            .filter(|n| n.has_tag_name("Variable"))
+            .map(|n| n.attribute("ref").unwrap_or("").to_string())
+            .collect()
+    };
+    let is_group = |n: &roxmltree::Node| n.is_element() && !n.has_tag_name("Variable");
+    let ga: Vec<_> = a.1.children().filter(is_group).collect();
+    let gb: Vec<_> = b.1.children().filter(is_group).collect();
+    let (va, vb) = (vars(a.1), vars(b.1));
+    if va.len() != vb.len() || ga.len() != gb.len() {
+        return Err(format!(
+            "{}:{} and {}:{} have different shapes",
+            a.0,
+            a.1.attribute("name").unwrap_or(""),
+            b.0,
+            b.1.attribute("name").unwrap_or("")
+        ));
+    }
+    for (x, y) in va.iter().zip(&vb) {
+        let output = variable(&mds[a.0], x)?.causality == "output";
+        out.insert(if output {
+            (a.0.into(), x.clone(), b.0.into(), y.clone())
+        } else {
+            (b.0.into(), y.clone(), a.0.into(), x.clone())
+        });
+    }
+    for (x, y) in ga.into_iter().zip(gb) {
+        group_pairs((a.0, x), (b.0, y), mds, out)?;
+    }
+    Ok(())
+}
+
+fn parse<'a>(name: &str, text: &'a str) -> Result<roxmltree::Document<'a>, String> {
+    roxmltree::Document::parse(text).map_err(|e| format!("{name}: {e}"))
+}
+
+/// Checks the rig's files against the FMUs' model descriptions (`mds`, by model identifier):
+/// every bound parameter, connector, connection, initial value and OSP-IS variable names a
+/// variable of its FMU, with its type, causality and unit; no binding sits at System level (Ecos
+/// ignores those); each OSP-IS variable group a connection names exists; the SSD and the OSP file
+/// set the same operating point and connect the same variables. `omds` are the OSP-IS model
+/// descriptions' texts, by model identifier.
+pub fn check(
+    ssd: &str,
+    osp: &str,
+    omds: &BTreeMap<String, String>,
+    mds: &BTreeMap<String, Description>,
+) -> Result<(), String> {
+    let doc = parse("SystemStructure.ssd", ssd)?;
+    let system = doc
+        .root_element()
+        .children()
+        .find(|n| n.has_tag_name("System"))
+        .ok_or("SystemStructure.ssd: no System")?;
+    if system
+        .children()
+        .any(|n| n.has_tag_name("ParameterBindings"))
+    {
+        return Err(
+            "SystemStructure.ssd: System-level parameter bindings (Ecos reads only a \
+             Component's)"
+                .into(),
+        );
+    }
+    let mut ssp_values = BTreeMap::new();
+    let mut connectors = BTreeMap::new();
+    for c in system.descendants().filter(|n| n.has_tag_name("Component")) {
+        let name = c.attribute("name").unwrap_or("");
+        let md = fmu_of(c.attribute("source").unwrap_or(""), mds)?;
+        for k in c.descendants().filter(|n| n.has_tag_name("Connector")) {
+            let n = k.attribute("name").unwrap_or("");
+            let v = variable(md, n)?;
+            let kind = k.attribute("kind").unwrap_or("");
+            let ty = k.first_element_child().map(|t| t.tag_name().name());
+            if kind != v.causality || ty != Some(v.kind.as_str()) {
+                return Err(format!(
+                    "{name}.{n}: connector {kind} {ty:?}, the FMU's {} {}",
+                    v.causality, v.kind
+                ));
+            }
+            connectors.insert((name.to_string(), n.to_string()), kind.to_string());
+        }
+        values(c, "Parameter", "name", name, md, &mut ssp_values)?;
+    }
+    let mut ssp_pairs = BTreeSet::new();
+    for k in system
+        .descendants()
+        .filter(|n| n.has_tag_name("Connection"))
+    {
+        let end = |e: &str, c: &str, kind: &str| -> Result<(String, String), String> {
+            let key = (
+                k.attribute(e).unwrap_or("").to_string(),
+                k.attribute(c).unwrap_or("").to_string(),
+            );
+            match connectors.get(&key) {
+                Some(x) if x == kind => Ok(key),
+                _ => Err(format!(
+                    "connection end {}.{}: no {kind} connector",
+                    key.0, key.1
+                )),
+            }
+        };
+        let (a, x) = end("startElement", "startConnector", "output")?;
+        let (b, y) = end("endElement", "endConnector", "input")?;
+        ssp_pairs.insert((a, x, b, y));
+    }
+
+    let doc = parse("OspSystemStructure.xml", osp)?;
+    let mut osp_values = BTreeMap::new();
+    let mut ports = BTreeMap::new();
+    for s in doc.descendants().filter(|n| n.has_tag_name("Simulator")) {
+        let name = s.attribute("name").unwrap_or("");
+        let md = fmu_of(s.attribute("source").unwrap_or(""), mds)?;
+        values(s, "InitialValue", "variable", name, md, &mut osp_values)?;
+        let id = &md.model_identifier;
+        let text = omds
+            .get(id)
+            .ok_or_else(|| format!("no {id}_OspModelDescription.xml"))?;
+        ports.insert(name.to_string(), (id.clone(), text.as_str()));
+    }
+    if ssp_values != osp_values {
+        return Err(format!(
+            "the operating points differ: SystemStructure.ssd {ssp_values:?}, \
+             OspSystemStructure.xml {osp_values:?}"
+        ));
+    }
+    let omd_docs = ports
+        .iter()
+        .map(|(sim, (id, text))| {
+            let d = parse(&format!("{id}_OspModelDescription.xml"), text)?;
+            Ok((sim.clone(), (id.clone(), d)))
+        })
+        .collect::<Result<BTreeMap<_, _>, String>>()?;
+    for (id, d) in omd_docs.values() {
+        let md = &mds[id];
+        for v in d.descendants().filter(|n| n.has_tag_name("Variable")) {
+            let r = v.attribute("ref").unwrap_or("");
+            let var = variable(md, r)?;
+            if let Some(u) = v.attribute("unit").filter(|u| *u != var.unit) {
+                return Err(format!("{id}.{r}: unit {u}, the FMU's is {}", var.unit));
+            }
+        }
+    }
+    let mut osp_pairs = BTreeSet::new();
+    for k in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("VariableGroupConnection"))
+    {
+        let mut ends = Vec::new();
+        for g in k.children().filter(|n| n.has_tag_name("VariableGroup")) {
+            let sim = g.attribute("simulator").unwrap_or("");
+            let group = g.attribute("name").unwrap_or("");
+            let (id, d) = omd_docs
+                .get(sim)
+                .ok_or_else(|| format!("variable group of an unknown simulator {sim}"))?;
+            let node = d
+                .descendants()
+                .find(|n| n.has_tag_name("VariableGroups"))
+                .and_then(|g| g.descendants().find(|n| n.attribute("name") == Some(group)))
+                .ok_or_else(|| {
+                    format!("{id}_OspModelDescription.xml: no variable group `{group}`")
+                })?;
+            ends.push((id.as_str(), node));
+        }
+        let [a, b] = ends[..] else {
+            return Err("a VariableGroupConnection of other than two groups".into());
+        };
+        group_pairs(a, b, mds, &mut osp_pairs)?;
+    }
+    if ssp_pairs != osp_pairs {
+        return Err(format!(
+            "the connections differ: SystemStructure.ssd {ssp_pairs:?}, OspSystemStructure.xml \
+             {osp_pairs:?}"
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The workspace's model descriptions and OSP-IS model descriptions, by model identifier.
+    fn sources() -> (BTreeMap<String, Description>, BTreeMap<String, String>) {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let mut mds = BTreeMap::new();
+        let mut omds = BTreeMap::new();
+        for (id, dir) in [
+            ("Drillstring", "modelDescription"),
+            ("TopDrive", "topdrive"),
+        ] {
+            let text =
+                std::fs::read_to_string(root.join(dir).join("modelDescription.xml")).unwrap();
+            mds.insert(id.to_string(), fmi2_codegen::parse(&text).unwrap());
+            let omd = root.join(format!("rig/{id}_OspModelDescription.xml"));
+            omds.insert(id.to_string(), std::fs::read_to_string(omd).unwrap());
+        }
+        (mds, omds)
+    }
+
+    #[test]
+    fn the_shipped_rig_passes() {
+        let (mds, omds) = sources();
+        check(&ssd(&mds).unwrap(), &osp(), &omds, &mds).unwrap();
+    }
+
+    /// Each file with one name changed to one no FMU has, or one binding moved: `check` names it.
+    #[test]
+    fn a_name_no_fmu_has_fails() {
+        let (mds, omds) = sources();
+        let (s, o) = (ssd(&mds).unwrap(), osp());
+        let err = |s: &str, o: &str, omds: &BTreeMap<String, String>| {
+            check(s, o, omds, &mds).unwrap_err()
+        };
+        let bad = s.replace(r#"name="speed_setpoint""#, r#"name="speed_set_point""#);
+        assert!(err(&bad, &o, &omds).contains("speed_set_point"));
+        let bad = o.replace(r#"variable="controller""#, r#"variable="control""#);
+        assert!(err(&s, &bad, &omds).contains("control"));
+        let bad = o.replace(r#"name="quill""#, r#"name="shaft""#);
+        assert!(err(&s, &bad, &omds).contains("shaft"));
+        let mut bad = omds.clone();
+        let text = bad["TopDrive"].replace(r#"ref="surface_torque""#, r#"ref="string_torque""#);
+        bad.insert("TopDrive".into(), text);
+        assert!(err(&s, &o, &bad).contains("string_torque"));
+        // Dotted names at System level: what fmpy.ssp reads and Ecos ignores.
+        let bad = s.replace(
+            "    <ssd:Elements>",
+            r#"    <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="p"><ssv:Parameters><ssv:Parameter name="TopDrive.speed_setpoint"><ssv:Real value="1"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+    <ssd:Elements>"#,
+        );
+        assert!(err(&bad, &o, &omds).contains("System-level"));
+        // The same names with another value in one file only.
+        let bad = o.replace(r#"value="6733""#, r#"value="6000""#);
+        assert!(err(&s, &bad, &omds).contains("operating points differ"));
+    }
+}

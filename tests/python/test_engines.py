@@ -1,0 +1,60 @@
+"""The rig from its shipped files in three engines: fmpy.ssp and Ecos from rig/rig.ssp, libcosim
+from rig/OspSystemStructure.xml (its ports connected by VariableGroupConnection) and from
+rig/rig.ssp. No runner is given a value: each engine runs what the files bind (stiff_pi, 30 rpm,
+the drive started at the string's steady torque), 20 s, and the bit speed's mean must agree with
+the project's own master loop (rig.run_reference, given the operating point and no file).
+`pytest -s` prints the means."""
+
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python"))
+import rig  # noqa: E402
+
+STOP, STEP = 20.0, 0.01
+SPEED = rig.rpm(30)
+
+ENGINES = {
+    "fmpy.ssp": lambda: rig.run_fmpy(STOP, STEP),
+    "Ecos": lambda: rig.run_ecos(STOP, STEP),
+    "libcosim, OspSystemStructure.xml": lambda: rig.run_libcosim(STOP, STEP),
+    "libcosim, rig.ssp": lambda: rig.run_libcosim(STOP, STEP, config=rig.SSP),
+}
+
+
+@pytest.fixture(scope="module")
+def intended(fmu_path, topdrive_path):
+    assert rig.SSP.exists() and rig.OSP.exists(), "build them first: cargo run --release -p fmu"
+    return rig.point("stiff_pi", SPEED, rig.steady_surface_torque(SPEED))
+
+
+@pytest.fixture(scope="module")
+def reference(intended):
+    return rig.run_reference(intended, STOP, STEP)
+
+
+def test_the_files_bind_the_intended_operating_point(intended):
+    """rig.ssp's Components bind what run_reference is given; the drive's start torque is the
+    string's steady torque at 30 rpm to the N·m the file gives."""
+    name, bound = rig.operating_point()
+    assert name == "30rpm"
+    assert bound.keys() == intended.keys()
+    for k, v in intended.items():
+        tolerance = 0.5 if k == "TopDrive.surface_torque" else 1e-12
+        assert bound[k] == (v if isinstance(v, str) else pytest.approx(v, abs=tolerance)), k
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_the_engine_runs_the_operating_point(reference, engine):
+    r = ENGINES[engine]()
+    assert len(r["time"]) == len(reference["time"]) == round(STOP / STEP)
+    mean, ref = r["bit_angular_velocity"].mean(), reference["bit_angular_velocity"].mean()
+    print(f"\n{engine}: bit speed mean {mean:.6f} rad/s, the reference loop's {ref:.6f} "
+          f"({mean / ref - 1:+.1e})")
+    # The drive held 30 rpm, not the FMUs' default 60 (what an unapplied binding leaves).
+    assert r["top_drive_speed"].mean() == pytest.approx(SPEED, rel=0.02)
+    # Within 0.5 % of the reference, so that any two engines agree within 1 %.
+    assert mean == pytest.approx(ref, rel=0.005)

@@ -7,10 +7,22 @@ use drillstring::simulation::{Outputs, Simulation};
 use drillstring::system::Inputs;
 use std::f64::consts::{PI, TAU};
 
-/// A short vertical string (1150 m) with the depth-of-cut law: tests/data/vertical_detournay.json.
+/// A short vertical string (1150 m) with the depth-of-cut law: tests/data/vertical_detournay.json,
+/// in equal elements of at most 30 m (the tests are of the bit law and the drilling process;
+/// the frequency rule's finer mesh would only triple their cost).
 fn vertical() -> Scenario {
     let mut sc = Scenario::from_json(include_str!("data/vertical_detournay.json"), None).unwrap();
     sc.bit.law = BitLawKind::Detournay;
+    sc.mesh.max_frequency = 0.0;
+    sc
+}
+
+/// The paper's well on the paper's mesh (elements of at most 47.5 m): these tests are of the
+/// drilling process, which the mesh does not change in smooth drilling, at a quarter of the
+/// default mesh's cost.
+fn paper_on_its_own_mesh() -> Scenario {
+    let mut sc = Scenario::paper();
+    sc.mesh.max_frequency = 0.0;
     sc
 }
 
@@ -137,7 +149,7 @@ fn detournay_stick_slip_at_low_speed_and_the_index_by_hand() {
 /// what the drillability law gives from the mean of WOB × bit speed, within 5 %.
 #[test]
 fn autodriller_follows_a_wob_step_in_the_papers_well() {
-    let sc = Scenario::paper();
+    let sc = paper_on_its_own_mesh();
     let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
     let step = |t: f64| Inputs {
         wob_setpoint: if t < 5.0 { 100e3 } else { 150e3 },
@@ -176,7 +188,7 @@ fn autodriller_follows_a_wob_step_in_the_papers_well() {
 fn default_paper_run_keeps_the_bit_axial_velocity_of_the_papers_order() {
     let mut amplitudes = Vec::new();
     for law in [BitLawKind::Formation, BitLawKind::Prescribed] {
-        let mut sc = Scenario::paper();
+        let mut sc = paper_on_its_own_mesh();
         sc.bit.law = law;
         let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
         let r = run(&mut sim, 10.0, &|_| Inputs::default());

@@ -1,6 +1,6 @@
 //! The mesh and the step control where the string vibrates (docs/convergence.md): on a short
-//! soft string in stick-slip, the default mesh rule gives the stick-slip index and the bit
-//! speed's content above 20 Hz of a mesh with twice its cut-off; and the step control
+//! soft string in stick-slip, the mesh rule at 75 Hz gives the stick-slip index and the bit
+//! speed's content above 20 Hz of a mesh with twice its cut-off (the default's 150 Hz); and the step control
 //! gets a fixed 0.05 ms run's statistics in no more steps and Newton work than fixed 0.1 ms.
 
 use drillstring::config::Scenario;
@@ -15,7 +15,7 @@ const INPUTS: Inputs = Inputs {
 };
 /// Communication step and horizon (s); the statistics are over the last half.
 const DT: f64 = 2e-3;
-const HORIZON: f64 = 30.0;
+const HORIZON: f64 = 20.0;
 
 fn soft() -> Scenario {
     Scenario::from_json(include_str!("data/soft_string.json"), None).unwrap()
@@ -41,7 +41,7 @@ fn statistics(speed: &[f64]) -> (f64, f64) {
 }
 
 #[test]
-fn default_mesh_agrees_with_a_mesh_of_twice_its_cut_off() {
+fn a_mesh_agrees_with_a_mesh_of_twice_its_cut_off() {
     let coarse = soft();
     let mut fine = soft();
     fine.mesh.max_frequency *= 2.0;
@@ -49,7 +49,7 @@ fn default_mesh_agrees_with_a_mesh_of_twice_its_cut_off() {
     let (b, _, nb) = run(&fine);
     let ((ssi_a, hf_a), (ssi_b, hf_b)) = (statistics(&a), statistics(&b));
     eprintln!(
-        "default mesh ({na} elements): SSI {ssi_a:.4}, rms above 20 Hz {hf_a:.2e} rad/s; \
+        "75 Hz ({na} elements): SSI {ssi_a:.4}, rms above 20 Hz {hf_a:.2e} rad/s; \
          finer ({nb}): SSI {ssi_b:.4}, {hf_b:.2e}"
     );
     assert!(

@@ -9,6 +9,7 @@ use drillstring::simulation::Simulation;
 use drillstring::string::{MAX_ELEMENTS, reserve};
 use drillstring::system::Inputs;
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -33,6 +34,9 @@ unsafe impl GlobalAlloc for Peak {
 
 #[global_allocator]
 static GLOBAL: Peak = Peak;
+
+/// The tests take turns: the counters see every thread's allocations.
+static SERIAL: Mutex<()> = Mutex::new(());
 
 fn inputs() -> Inputs {
     Inputs {
@@ -71,6 +75,7 @@ fn measured_bytes(sc: &Scenario) -> f64 {
 /// element count and 2 to 16 contact points per element.
 #[test]
 fn the_estimate_is_the_heap_a_run_takes() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     for (le, points) in [(47.5, 4), (12.0, 16), (6.0, 2)] {
         let sc = paper(le, points);
         let size = Size::of(&sc, sc.limits.memory_budget);
@@ -93,6 +98,7 @@ fn the_estimate_is_the_heap_a_run_takes() {
 /// the key, the count, the estimate and the limit, with nothing large allocated.
 #[test]
 fn centimetre_elements_are_refused_before_anything_is_allocated() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let sc = paper(0.01, 4);
     let before = NOW.load(Ordering::SeqCst);
     PEAK.store(before, Ordering::SeqCst);
@@ -129,6 +135,7 @@ fn centimetre_elements_are_refused_before_anything_is_allocated() {
 /// A budget just above a scenario's estimate builds it; just below refuses it.
 #[test]
 fn the_budget_is_a_sharp_line() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let mut sc = paper(24.0, 4);
     let need = Size::of(&sc, sc.limits.memory_budget).bytes;
     sc.limits.memory_budget = need * 1.001;
@@ -145,6 +152,7 @@ fn the_budget_is_a_sharp_line() {
 /// once, whatever the budget.
 #[test]
 fn absurd_meshes_are_not_laid_out_to_be_counted() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let mut sc = paper(1e-9, 4);
     sc.limits.memory_budget = 1e15;
     let t = Instant::now();
@@ -160,6 +168,7 @@ fn absurd_meshes_are_not_laid_out_to_be_counted() {
 /// A buffer the allocator cannot give is an error naming it, not an abort.
 #[test]
 fn an_allocation_that_fails_is_an_error() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let mut v: Vec<[u8; 4096]> = Vec::new();
     let e = reserve(&mut v, usize::MAX / 4096, "the test buffer").unwrap_err();
     assert!(

@@ -63,7 +63,11 @@ def run_fmpy_ssp(fmu_path, controller, tmp_path):
 
 
 def run_libcosim(fmu_path, controller):
+    """The same loop in libcosim, its first step given what fmpy.ssp gives it: 0 on every
+    connected input."""
+    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
@@ -78,9 +82,17 @@ def run_libcosim(fmu_path, controller):
     ex.connect_real_variables(pi, vr(controller, "command"), ds, vr(fmu_path, "top_drive_speed"))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
+    first = CosimManipulator.create_override()
+    ex.add_manipulator(first)
+    inputs = [(ds, vr(fmu_path, "top_drive_speed")), (pi, vr(controller, "bit_speed"))]
+    for slave, ref in inputs:
+        first.slave_real_values(slave, [ref], [0.0])
     rows = []
-    for _ in range(int(round(STOP / STEP))):
+    for k in range(int(round(STOP / STEP))):
         assert ex.step()
+        if k == 0:
+            for slave, ref in inputs:
+                first.reset_variables(slave, CosimVariableType.REAL, [ref])
         rows.append((obs.last_real_values(ds, [speed])[0], obs.last_real_values(ds, [torque])[0],
                      obs.last_real_values(pi, [vr(controller, "command")])[0]))
     return [np.array(c) for c in zip(*rows)]
@@ -95,8 +107,8 @@ def test_closed_loop_in_fmpy_ssp_and_libcosim_agree(fmu_path, controller, tmp_pa
         assert np.all(np.isfinite(x))
     # The loop is closed: the command moves with the measured bit speed.
     assert np.ptp(a_cmd) > 0.01 and np.ptp(b_cmd) > 0.01
-    # The two importers start the loop slightly differently (fmpy.ssp feeds 0 to every input in
-    # the first step); after that the runs agree within 1 %.
+    # libcosim is given fmpy.ssp's first step (0 on every connected input); after the loop has
+    # closed the runs agree within 1 %.
     late = slice(n // 5, n)
     print("max |Δ bit speed| %.3e rad/s, max |Δ surface torque| %.3e N·m" % (
         np.max(np.abs(a_speed[late] - b_speed[late])), np.max(np.abs(a_torque[late] - b_torque[late]))))

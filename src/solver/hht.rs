@@ -44,7 +44,7 @@ pub struct HhtParams {
     /// Local velocity error tolerance (m/s or rad/s per step) of error-controlled steps;
     /// 0: fixed steps.
     pub step_tolerance: f64,
-    /// Deepest level the error estimate asks for, h_max/2^level ([`ERROR_LEVEL`]; up to 12).
+    /// Deepest level the error estimate asks for, h_max/2^level (4 by default: h_max/16; up to 12).
     pub error_level: u32,
 }
 

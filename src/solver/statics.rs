@@ -13,7 +13,7 @@ const REPORT_EVERY: usize = 25;
 
 /// Solves the equilibrium of `model` at time t moving with velocities `v` (no acceleration),
 /// starting from (and writing to) `q`. The external loads are ramped from 0 to 1; an increment
-/// whose Newton iteration fails is cut. Each increment's outcome, and every [`REPORT_EVERY`]th
+/// whose Newton iteration fails is cut. Each increment's outcome, and every 25th
 /// iteration's residual, goes to `report`. Returns the number of Newton iterations.
 pub fn solve_statics(
     model: &mut dyn Dynamics,

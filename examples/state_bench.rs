@@ -46,7 +46,7 @@ fn main() {
     ] {
         let mut inst = instance(config);
         // Warm up once, then the median of `reps` of each (the machine may be shared).
-        let bytes = Instance::serialize(&inst.get_state().expect("state"));
+        let bytes = Instance::serialize(&inst.get_state().expect("state")).to_vec();
         let mut save = Vec::with_capacity(reps);
         let mut restore = Vec::with_capacity(reps);
         let (mut serialize, mut deserialize) = (Vec::new(), Vec::new());
@@ -54,7 +54,10 @@ fn main() {
             let t0 = Instant::now();
             let state = inst.get_state().expect("state");
             let t1 = Instant::now();
+            // As an importer does: the size query, then the serialization into its buffer.
             let size = Instance::serialize(&state).len();
+            let mut buffer = vec![0u8; size];
+            buffer.copy_from_slice(Instance::serialize(&state));
             save.push(t0.elapsed().as_secs_f64());
             serialize.push(t1.elapsed().as_secs_f64());
             assert_eq!(size, bytes.len());
@@ -66,7 +69,7 @@ fn main() {
         }
         let ms = |x: &mut Vec<f64>| median(x) * 1e3;
         println!(
-            "{label}: {} bytes; get+serialize {:.2} ms (serialize {:.2}), deserialize+set {:.2} ms \
+            "{label}: {} bytes; get+size+serialize {:.2} ms (size+serialize {:.2}), deserialize+set {:.2} ms \
              (deserialize {:.2}); medians of {reps}",
             bytes.len(),
             ms(&mut save),

@@ -61,7 +61,7 @@ impl Default for ContactParams {
 }
 
 /// What one contact point carried in the last evaluation.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactState {
     /// The point's tracked measured depth (m).
     pub md: f64,
@@ -71,6 +71,23 @@ pub struct ContactState {
     pub normal_force: f64,
     /// Friction force |F_f| (N), summed over the walls the point touches.
     pub friction_force: f64,
+}
+
+/// What a step changes in the contact: each point's tracked measured depth (m), its last state
+/// ([`ContactState`]'s four values in order) and its maxima so far (normal force, friction
+/// force, penetration), for the FMU state and for undoing a failed step.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactMemory {
+    /// Each point's tracked measured depth (m).
+    #[serde(with = "crate::packed_floats")]
+    pub md: Vec<f64>,
+    /// Each point's md, penetration, normal force and friction force.
+    #[serde(with = "crate::packed_floats::arrays")]
+    pub states: Vec<[f64; 4]>,
+    /// Each point's largest normal force (N), friction force (N) and penetration (m).
+    #[serde(with = "crate::packed_floats::arrays")]
+    pub maxima: Vec<[f64; 3]>,
 }
 
 /// A contact point: where on its element, and the hole geometry under it for this step.
@@ -176,44 +193,63 @@ impl WallContact {
             .zip(self.maxima.iter().copied())
     }
 
-    /// Each point's tracked measured depth and last state (for saving a run).
-    pub fn save(&self) -> (Vec<f64>, Vec<ContactState>, Vec<[f64; 3]>) {
-        (
-            self.points.iter().map(|p| p.md).collect(),
-            self.states.clone(),
-            self.maxima.clone(),
-        )
+    /// Each point's tracked measured depth, last state and maxima (a saved run or a checkpoint).
+    pub fn save(&self) -> ContactMemory {
+        let mut m = ContactMemory::default();
+        self.save_into(&mut m);
+        m
     }
 
-    /// Restores what [`WallContact::save`] returned; the sections follow at the next step.
-    pub fn restore(
-        &mut self,
-        md: &[f64],
-        states: &[ContactState],
-        maxima: &[[f64; 3]],
-    ) -> Result<(), Error> {
+    /// [`WallContact::save`] into `m`, without allocating once `m` has this contact's size.
+    pub fn save_into(&self, m: &mut ContactMemory) {
+        m.md.clear();
+        m.md.extend(self.points.iter().map(|p| p.md));
+        m.states.clear();
+        m.states.extend(
+            self.states
+                .iter()
+                .map(|s| [s.md, s.penetration, s.normal_force, s.friction_force]),
+        );
+        m.maxima.clear();
+        m.maxima.extend_from_slice(&self.maxima);
+    }
+
+    /// Whether `m` is a memory of this contact's points.
+    pub fn check(&self, m: &ContactMemory) -> Result<(), Error> {
         let n = self.points.len();
-        if md.len() != n || states.len() != n || maxima.len() != n {
+        if m.md.len() != n || m.states.len() != n || m.maxima.len() != n {
             return Err(Error::State(format!(
-                "saved contact has {} points, the model {}",
-                md.len(),
-                self.points.len()
+                "saved contact has {} points, the model {n}",
+                m.md.len()
             )));
         }
-        for (p, &m) in self.points.iter_mut().zip(md) {
-            p.md = m;
+        if !m.md.iter().all(|x| x.is_finite()) {
+            return Err(Error::State(
+                "saved contact: a point's measured depth is not finite".into(),
+            ));
         }
-        self.states.copy_from_slice(states);
-        self.maxima.copy_from_slice(maxima);
         Ok(())
     }
 
-    /// Rebuilds every point's section from its saved measured depth, exactly as the saved run
-    /// had it (a section is a function of the md it was looked up at).
-    pub fn relocate(&mut self, path: &WellPath) {
-        for p in &mut self.points {
-            locate(p, &self.hole, path);
+    /// Restores a checked [`ContactMemory`]; the sections of the points whose depth changed are
+    /// looked up again, exactly as the saved run had them (a section is a function of the md
+    /// it was looked up at).
+    pub fn restore(&mut self, m: &ContactMemory, path: &WellPath) {
+        for (p, &md) in self.points.iter_mut().zip(&m.md) {
+            if p.md.to_bits() != md.to_bits() || !p.tracked {
+                p.md = md;
+                locate(p, &self.hole, path);
+            }
         }
+        for (s, a) in self.states.iter_mut().zip(&m.states) {
+            *s = ContactState {
+                md: a[0],
+                penetration: a[1],
+                normal_force: a[2],
+                friction_force: a[3],
+            };
+        }
+        self.maxima.copy_from_slice(&m.maxima);
     }
 
     /// Tracks each point's measured depth and the hole section under it (start of a step): a

@@ -18,33 +18,48 @@ pub struct Drilling {
     pub law: Box<dyn BitLaw>,
     /// Bit radius (m): the bit's area for the MSE.
     pub radius: f64,
-    /// The hole bottom cut so far.
-    pub cut: Cut,
-    /// The rock's load on the bit at the last committed state.
-    pub load: BitLoad,
-    /// None: the block velocity input is the feed.
-    pub autodriller: Option<Autodriller>,
-    /// The bit speed over the stick-slip window.
-    pub speed: SpeedWindow,
+    /// What a step changes: the cut, the bit's load, the autodriller and the speed window.
+    pub state: DrillingState,
     /// Steady drilling at the start (what statics balances as a constant load).
     pub steady: Option<Steady>,
     /// Length of the stick-slip window (s).
     pub ssi_window: f64,
-    /// The state at the start of the current communication step, for a rollback.
-    backup: DrillingState,
 }
 
 /// What the drilling process carries from step to step (part of the FMU state).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DrillingState {
     /// The hole bottom cut so far.
     pub cut: Cut,
-    /// The rock's load on the bit.
+    /// The rock's load on the bit at the last committed state.
     pub load: BitLoad,
-    /// The autodriller's state, if it feeds.
+    /// The autodriller's state, if it feeds (None: the block velocity input is the feed).
     pub autodriller: Option<Autodriller>,
     /// The bit speed over the stick-slip window.
     pub speed: SpeedWindow,
+}
+
+impl DrillingState {
+    /// Becomes a copy of `o` without allocating (the model's checkpoint and rollback).
+    pub fn copy_from(&mut self, o: &DrillingState) {
+        self.cut.copy_from(&o.cut);
+        self.load = o.load;
+        self.autodriller = o.autodriller;
+        self.speed.copy_from(&o.speed);
+    }
+
+    /// Checks a saved state's layout and numbers against this one's.
+    pub fn check(&self, saved: &DrillingState) -> Result<(), Error> {
+        saved.cut.validate()?;
+        saved.speed.validate()?;
+        if saved.autodriller.is_some() != self.autodriller.is_some() {
+            return Err(Error::State(
+                "saved state: the autodriller setting differs".into(),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// The drilling outputs (docs/drilling.md, "Outputs").
@@ -68,21 +83,15 @@ impl Drilling {
     /// A bit of radius `radius` (m) drilling with `law`, fed by the block velocity; the cut and
     /// the speed window are filled by [`Drilling::start`].
     pub fn new(law: Box<dyn BitLaw>, radius: f64) -> Self {
-        let cut = Cut::steady(0.0, 0.0, 0.0, 0.0, 0.0);
-        let speed = SpeedWindow::steady(DEFAULT_SSI_WINDOW, 0.0);
         Drilling {
             law,
             radius,
-            backup: DrillingState {
-                cut: cut.clone(),
+            state: DrillingState {
+                cut: Cut::steady(0.0, 0.0, 0.0, 0.0, 0.0),
                 load: BitLoad::default(),
                 autodriller: None,
-                speed: speed.clone(),
+                speed: SpeedWindow::steady(DEFAULT_SSI_WINDOW, 0.0),
             },
-            cut,
-            load: BitLoad::default(),
-            autodriller: None,
-            speed,
             steady: None,
             ssi_window: DEFAULT_SSI_WINDOW,
         }
@@ -97,7 +106,7 @@ impl Drilling {
         block_velocity: f64,
     ) -> Result<Steady, Error> {
         let law = &self.law;
-        let wanted = match self.autodriller {
+        let wanted = match self.state.autodriller {
             Some(_) => Feed::Wob(wob_setpoint),
             None => Feed::Rop(block_velocity),
         };
@@ -119,80 +128,37 @@ impl Drilling {
     pub fn start(&mut self, t0: f64, s: &BitState) {
         let steady = self.steady.unwrap_or_default();
         let bottom = s.position + self.law.start_bottom(&steady);
-        self.cut = Cut::steady(t0, s.angle, bottom, steady.depth, s.spin);
-        self.speed = SpeedWindow::steady(self.ssi_window, s.spin);
-        self.load = self.law.load(&self.cut, s);
-        self.checkpoint();
+        let st = &mut self.state;
+        st.cut = Cut::steady(t0, s.angle, bottom, steady.depth, s.spin);
+        st.speed = SpeedWindow::steady(self.ssi_window, s.spin);
+        st.load = self.law.load(&st.cut, s);
     }
 
     /// After a committed step of length h ending at t in state s: the bottom advances, the
     /// speed window and the autodriller take their samples. Returns the block velocity the
     /// autodriller commands, if it feeds.
     pub fn end_step(&mut self, t: f64, h: f64, s: &BitState, hook_load: f64) -> Option<f64> {
-        self.load = self.law.load(&self.cut, s);
-        let bottom = self.law.bottom_after(&self.cut, h, s, &self.load);
-        self.cut.commit(t, s.angle, bottom);
-        self.speed.push(h, s.spin);
-        self.autodriller
+        let st = &mut self.state;
+        st.load = self.law.load(&st.cut, s);
+        let bottom = self.law.bottom_after(&st.cut, h, s, &st.load);
+        st.cut.commit(t, s.angle, bottom);
+        st.speed.push(h, s.spin);
+        st.autodriller
             .as_mut()
             .map(|a| a.update(h, hook_load, s.wob_setpoint))
     }
 
     /// The outputs at state s.
     pub fn outputs(&self, s: &BitState) -> DrillingOutputs {
-        let rop = self.cut.rop();
+        let st = &self.state;
+        let rop = st.cut.rop();
         DrillingOutputs {
-            bottom: self.cut.bottom(),
+            bottom: st.cut.bottom(),
             rop,
-            depth_of_cut: self.law.depth_of_cut(&self.cut, s),
-            mse: mechanical_specific_energy(self.load.wob, self.load.tob, s.spin, rop, self.radius),
-            stick_slip_index: self.speed.stick_slip_index(),
-            on_bottom: self.load.wob > 0.0,
+            depth_of_cut: self.law.depth_of_cut(&st.cut, s),
+            mse: mechanical_specific_energy(st.load.wob, st.load.tob, s.spin, rop, self.radius),
+            stick_slip_index: st.speed.stick_slip_index(),
+            on_bottom: st.load.wob > 0.0,
         }
-    }
-
-    /// Remembers the state, to return to if the step fails.
-    pub fn checkpoint(&mut self) {
-        let b = &mut self.backup;
-        b.cut.copy_from(&self.cut);
-        b.load = self.load;
-        b.autodriller = self.autodriller;
-        b.speed.copy_from(&self.speed);
-    }
-
-    /// Returns to the last checkpoint.
-    pub fn rollback(&mut self) {
-        let b = &self.backup;
-        self.cut.copy_from(&b.cut);
-        self.load = b.load;
-        self.autodriller = b.autodriller;
-        self.speed.copy_from(&b.speed);
-    }
-
-    /// What the drilling process carries, for a saved run.
-    pub fn save(&self) -> DrillingState {
-        DrillingState {
-            cut: self.cut.clone(),
-            load: self.load,
-            autodriller: self.autodriller,
-            speed: self.speed.clone(),
-        }
-    }
-
-    /// Restores a saved [`DrillingState`] (checked for consistency) and checkpoints it.
-    pub fn restore(&mut self, s: &DrillingState) -> Result<(), Error> {
-        s.cut.validate()?;
-        s.speed.validate()?;
-        if s.autodriller.is_some() != self.autodriller.is_some() {
-            return Err(Error::State(
-                "saved state: the autodriller setting differs".into(),
-            ));
-        }
-        self.cut = s.cut.clone();
-        self.load = s.load;
-        self.autodriller = s.autodriller;
-        self.speed = s.speed.clone();
-        self.checkpoint();
-        Ok(())
     }
 }

@@ -13,6 +13,7 @@ const FILTER_TIME: f64 = 1.0;
 
 /// The autodriller's settings and state.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Autodriller {
     /// Proportional gain K_p (m/s per N of WOB error).
     pub gain: f64,

@@ -12,9 +12,11 @@ pub const MSE_MIN_ROP: f64 = 1e-3 / 3600.0;
 /// The bit speed over the last `window` seconds, as per-bin minimum, maximum, integral and
 /// duration, for the stick-slip index (ω_max − ω_min)/(2 ω_mean) (Simulator4nDOF's definition).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SpeedWindow {
     window: f64,
     /// [min, max, ∫ω dt, duration] per bin, a ring; `current` is being filled.
+    #[serde(with = "crate::packed_floats::arrays")]
     bins: Vec<[f64; 4]>,
     current: usize,
 }

@@ -7,9 +7,9 @@ use crate::Error;
 use crate::beam::MaterialPoint;
 use crate::budget;
 use crate::config::{Scenario, StartKind};
-use crate::drilling::{Drilling, DrillingOutputs, DrillingState};
-use crate::solver::{self, Dynamics, Hht, HhtParams};
-use crate::system::{Inputs, Model, Origin, ReferenceKernels};
+use crate::drilling::DrillingOutputs;
+use crate::solver::{self, Hht, HhtParams};
+use crate::system::{Inputs, Model, ModelState, ReferenceKernels};
 use crate::well::Vec3;
 
 /// The observable state (docs/fmi.md, "Outputs"), SI: the FMI outputs of the same names.
@@ -54,36 +54,16 @@ pub struct Outputs {
     pub drilling: DrillingOutputs,
 }
 
-/// Everything a run's future depends on, for FMU state save/restore and serialization. The
-/// field order and names are the serialized layout (serde), kept as they are.
+/// Everything a run's future depends on, for FMU state save/restore and serialization: the
+/// integrator's state and the model's.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SavedState {
     /// The integrator's committed state: time, coordinates, velocities, accelerations, inertia
     /// and forces, the iteration matrix and the step controller's memory.
     pub hht: solver::HhtState,
-    /// The inputs the run was last stepped with.
-    pub inputs: Inputs,
-    /// The bit's rotation angle at the start (rad), the zero of `bit_rotation_angle`.
-    pub bit_angle0: f64,
-    /// The top and the bit node's positions at the start (m; north, east, true vertical depth).
-    pub starts: [[f64; 3]; 2],
-    /// Measured depth of the bit at the start (m).
-    pub start_md: f64,
-    /// The hole bottom cut so far, the bit's load, the autodriller and the stick-slip window;
-    /// `None` without a bit.
-    pub drilling: Option<DrillingState>,
-    /// The configuration the Rayleigh damping was frozen at (the model's coordinates).
-    #[serde(with = "crate::packed_floats")]
-    pub damping_q: Vec<f64>,
-    /// Each contact point's tracked measured depth (m); empty without contact.
-    #[serde(with = "crate::packed_floats")]
-    pub contact_md: Vec<f64>,
-    /// Each contact point's state at the committed step; empty without contact.
-    pub contact: Vec<crate::contact::ContactState>,
-    /// Each contact point's largest normal force (N), friction force (N) and penetration (m) so
-    /// far, for `profile_file`; empty without contact.
-    #[serde(with = "crate::packed_floats::arrays")]
-    pub contact_maxima: Vec<[f64; 3]>,
+    /// The model's: inputs, origin, damping configuration, contact and drilling.
+    pub model: ModelState,
 }
 
 /// Where on the string a sensor sits: an element, its shape values there, and the path frame
@@ -194,46 +174,26 @@ impl Simulation {
 
     /// The run's state.
     pub fn save(&self) -> SavedState {
-        let m = &self.model;
-        let (contact_md, contact, contact_maxima) =
-            m.contact().map(|c| c.save()).unwrap_or_default();
-        let origin = m.origin();
         SavedState {
             hht: self.hht.save(),
-            inputs: m.inputs(),
-            bit_angle0: origin.bit_angle,
-            starts: origin.positions.map(|v| [v.x, v.y, v.z]),
-            start_md: origin.md,
-            drilling: m.drilling().map(Drilling::save),
-            damping_q: m.damping_q().to_vec(),
-            contact_md,
-            contact,
-            contact_maxima,
+            model: self.model.save(),
         }
     }
 
-    /// Restores a saved run of the same model: stepping on repeats the original bit for bit.
+    /// Restores a saved run of the same model: stepping on repeats the original bit for bit. A
+    /// state that is refused leaves the run as it was.
     pub fn restore(&mut self, s: &SavedState) -> Result<(), Error> {
-        let m = &mut self.model;
-        if s.damping_q.len() != m.dofs() {
-            return Err(Error::State(format!(
-                "saved state is of a model with {} coordinates, this one has {}",
-                s.damping_q.len(),
-                m.dofs()
-            )));
+        self.hht.check(&s.hht).map_err(Error::Step)?;
+        let before = self.save();
+        self.model.restore(&s.model)?;
+        if let Err(e) = self.hht.restore(&s.hht) {
+            // Only the saved matrix's factorization can fail after the checks: go back to the
+            // state before, whose matrix was factored when it was live.
+            self.model.restore(&before.model)?;
+            self.hht.restore(&before.hht).map_err(Error::Step)?;
+            return Err(Error::Step(e));
         }
-        m.restore_contact(&s.contact_md, &s.contact, &s.contact_maxima)?;
-        if m.damping_q() != s.damping_q {
-            m.freeze_damping(&s.damping_q);
-        }
-        m.restore_drilling(s.drilling.as_ref())?;
-        m.set_inputs(&s.inputs);
-        m.restore_origin(Origin {
-            bit_angle: s.bit_angle0,
-            positions: s.starts.map(Vec3::from),
-            md: s.start_md,
-        });
-        self.hht.restore(&s.hht).map_err(Error::Step)
+        Ok(())
     }
 
     /// Advances by h with internal steps no longer than `internal_step`.
@@ -329,7 +289,7 @@ impl Simulation {
         let bit = m.bit_state(q, v);
         let (load, drilling) = m
             .drilling()
-            .map_or_else(Default::default, |d| (d.load, d.outputs(&bit)));
+            .map_or_else(Default::default, |d| (d.state.load, d.outputs(&bit)));
         Outputs {
             bit_depth: m.path().project_near(&pos, md_hint),
             bit_axial_velocity: vel.dot(&bit_axis),

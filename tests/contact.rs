@@ -8,7 +8,7 @@ use drillstring::bit::{BitLaw, Cut, DetournayBit, FormationBit, PaperBit};
 use drillstring::contact::ContactParams;
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
-use drillstring::system::{Model, Origin, StringParams};
+use drillstring::system::{Model, StringParams};
 use drillstring::well::{EllipseSearch, Hole, HoleSection, Shape, Vec3, WellPath};
 
 fn circle(top: f64, bottom: f64, diameter: f64) -> HoleSection {
@@ -196,14 +196,12 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
     // formation law is in its spring range, the depth-of-cut law cutting.
     let b = full.bit_node();
     let bit = Vec3::new(q[b], q[b + 1], q[b + 2]);
-    full.restore_origin(Origin {
-        bit_angle: q[b + 3],
-        positions: [Vec3::new(q[0], q[1], q[2]), bit],
-        md: 0.0,
-    });
-    let mut drilling = full.drilling().unwrap().save();
-    drilling.cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
-    full.restore_drilling(Some(&drilling)).unwrap();
+    let mut state = full.save();
+    state.bit_angle0 = q[b + 3];
+    state.starts = [[q[0], q[1], q[2]], [bit.x, bit.y, bit.z]];
+    state.start_md = 0.0;
+    state.step.drilling.as_mut().unwrap().cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
+    full.restore(&state).unwrap();
     full.begin_step(&q);
     bare.begin_step(&q);
     let v: Vec<f64> = (0..n)

@@ -469,7 +469,7 @@ pub mod raw {
             let Some(out) = (unsafe { slice_mut(bytes as *mut u8, size) }) else {
                 return null_argument(inst, "fmi2SerializeFMUstate");
             };
-            out.copy_from_slice(&data);
+            out.copy_from_slice(data);
             Status::Ok
         })
     }

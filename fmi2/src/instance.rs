@@ -95,16 +95,31 @@ impl Call {
     }
 }
 
-/// A saved FMU state: the layer's phase and times, and the model's state (flattened, so the
-/// serialized JSON is one object).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(bound = "S: serde::Serialize + serde::de::DeserializeOwned")]
+/// A saved FMU state: the layer's phase and times, and the model's state. An unknown field
+/// anywhere is refused, so a layout change that forgot the format version is not misread.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(
+    bound = "S: serde::Serialize + serde::de::DeserializeOwned",
+    deny_unknown_fields
+)]
 pub struct FmuState<S> {
     phase: Phase,
     time: f64,
     last_successful: f64,
-    #[serde(flatten)]
     model: S,
+    /// The serialized form, made at the first fmi2SerializedFMUstateSize or
+    /// fmi2SerializeFMUstate and shared by both (a state object does not change after
+    /// fmi2GetFMUstate fills it).
+    #[serde(skip)]
+    serialized: std::cell::OnceCell<Vec<u8>>,
+}
+
+/// Two states are equal when what they hold is, serialized or not.
+impl<S: PartialEq> PartialEq for FmuState<S> {
+    fn eq(&self, o: &Self) -> bool {
+        (self.phase, self.time, self.last_successful) == (o.phase, o.time, o.last_successful)
+            && self.model == o.model
+    }
 }
 
 /// One instance of model `M`.
@@ -472,6 +487,7 @@ impl<M: Model> Instance<M> {
             time: self.time,
             last_successful: self.last_successful,
             model: self.model.save(),
+            serialized: Default::default(),
         })
     }
 
@@ -487,10 +503,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// The serialized form: the header of [`state_format`] (magic, format version, this FMU's
-    /// GUID, payload length and CRC-32), then the state as JSON (floats round-trip exactly).
-    pub fn serialize(state: &FmuState<M::State>) -> Vec<u8> {
-        state_format::encode(M::GUID, |out| {
-            serde_json::to_writer(out, state).expect("FMU state serializes")
+    /// GUID, payload length and CRC-32), then the state as JSON (floats round-trip exactly;
+    /// the large arrays packed as binary). Made once per state object.
+    pub fn serialize(state: &FmuState<M::State>) -> &[u8] {
+        state.serialized.get_or_init(|| {
+            state_format::encode(M::GUID, |out| {
+                serde_json::to_writer(out, state).expect("FMU state serializes")
+            })
         })
     }
 

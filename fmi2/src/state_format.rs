@@ -16,7 +16,8 @@
 //! | 24 + g   | 4     | CRC-32/IEEE of the payload (u32)                   |
 //! | 28 + g   | n     | payload                                            |
 //!
-//! Version 2 (before this envelope) was the magic, the version and the payload.
+//! Version 2 (before this envelope) was the magic, the version and the payload; version 3 the
+//! envelope around the layout before the model's state became one value (Model::save).
 
 use std::fmt;
 
@@ -24,7 +25,7 @@ use std::fmt;
 /// apart).
 pub const MAGIC: &[u8; 8] = b"DSFMUST\0";
 /// The format version written and the only one read.
-pub const VERSION: u32 = 3;
+pub const VERSION: u32 = 4;
 
 /// What did not match when reading a serialized state.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -286,7 +287,7 @@ mod tests {
         assert_eq!(decode("Drillstring", GUID, &bytes).unwrap(), payload);
         assert_eq!(bytes.len(), header_len(GUID.len()) + payload.len());
         assert_eq!(&bytes[..8], MAGIC);
-        assert_eq!(bytes[8..12], 3u32.to_le_bytes());
+        assert_eq!(bytes[8..12], VERSION.to_le_bytes());
         assert_eq!(bytes[12..16], 38u32.to_le_bytes());
         assert_eq!(&bytes[16..54], GUID.as_bytes());
         assert_eq!(bytes[54..62], (payload.len() as u64).to_le_bytes());
@@ -349,7 +350,7 @@ mod tests {
         v2.extend_from_slice(br#"{"phase":"StepComplete"}"#);
         assert_eq!(
             msg(&v2),
-            "format version mismatch: the state is version 2, this FMU reads version 3"
+            "format version mismatch: the state is version 2, this FMU reads version 4"
         );
         // Not ours at all.
         assert_eq!(

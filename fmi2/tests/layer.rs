@@ -273,8 +273,9 @@ fn call(inst: &mut Instance<Lag>, c: Call) -> Status {
         }
         Call::DeSerializeFMUstate => {
             let (mut other, _) = in_phase(Phase::StepComplete);
-            let bytes = Instance::<Lag>::serialize(&other.get_state().unwrap());
-            inst.deserialize(&bytes).map_or_else(|s| s, |_| Status::Ok)
+            let state = other.get_state().unwrap();
+            let bytes = Instance::<Lag>::serialize(&state);
+            inst.deserialize(bytes).map_or_else(|s| s, |_| Status::Ok)
         }
         Call::DoStep => inst.do_step(0.0, 0.1),
     }
@@ -516,7 +517,7 @@ fn serialized_states_round_trip_and_name_what_does_not_match() {
     inst.do_step(0.0, 0.25);
     let state = inst.get_state().unwrap();
     let bytes = Instance::<Lag>::serialize(&state);
-    assert_eq!(inst.deserialize(&bytes).unwrap(), state);
+    assert_eq!(inst.deserialize(bytes).unwrap(), state);
     let other = fmi2::state_format::encode("{another}", |o| o.extend_from_slice(b"{}"));
     assert_eq!(inst.deserialize(&other), Err(Status::Error));
     assert!(

@@ -67,16 +67,47 @@ pub struct Drillstring {
     outputs: Outputs,
     sensors: outputs::Sensors,
     profile_file: String,
+    /// [`scenario_hash`] of the scenario the run was built from.
+    built_from: u32,
 }
 
-/// The drillstring's part of an FMU state (the layer adds phase and times).
+/// The drillstring's part of an FMU state (the layer adds phase and times, and the
+/// serialized form the GUID).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DrillstringState {
     inputs: Inputs,
     config_file: String,
     overrides: Vec<Option<f64>>,
     bit_law: Option<BitLawKind>,
+    /// [`scenario_hash`] of the scenario the run was built from; None before initialization.
+    scenario: Option<u32>,
     run: Option<SavedState>,
+}
+
+/// CRC-32 of a scenario's content (every value, the survey read from its CSV included): a
+/// state is restored only under the scenario it was computed with.
+pub fn scenario_hash(sc: &Scenario) -> u32 {
+    fmi2::state_format::crc32(format!("{sc:?}").as_bytes())
+}
+
+/// The scenario `file` with the importer's parameters and bit law applied, validated.
+fn effective_scenario(
+    file: &Scenario,
+    overrides: &[Option<f64>],
+    bit_law: Option<BitLawKind>,
+) -> Result<Scenario, crate::Error> {
+    let mut sc = file.clone();
+    for (v, value) in VARIABLES.iter().zip(overrides) {
+        if let Some(x) = *value {
+            parameters::set(&mut sc, v.vr, x);
+        }
+    }
+    if let Some(law) = bit_law {
+        sc.bit.law = law;
+    }
+    sc.validate()?;
+    Ok(sc)
 }
 
 impl Drillstring {
@@ -88,41 +119,35 @@ impl Drillstring {
         }
     }
 
-    /// Reads the scenario named by `config_file` (relative paths: the working directory, then
-    /// the resources); an empty name is the resources' default.
-    fn load_config(&mut self, name: &str) -> Result<(), Error> {
+    /// The scenario named by `config_file` (relative paths: the working directory, then the
+    /// resources); an empty name is the resources' default (None).
+    fn read_config(&self, name: &str) -> Result<Option<Scenario>, Error> {
         if name.is_empty() {
-            self.file = None;
-        } else {
-            let given = Path::new(name);
-            let path = if given.is_absolute() || given.exists() {
-                given.to_path_buf()
-            } else if let Some(r) = self.resources.as_ref().filter(|r| r.join(given).exists()) {
-                r.join(given)
-            } else {
-                return Err(Error::new(format!("config_file {name}: no such file")));
-            };
-            let sc =
-                Scenario::from_file(&path).map_err(|e| Error::new(format!("config_file: {e}")))?;
-            self.file = Some(sc);
+            return Ok(None);
         }
+        let given = Path::new(name);
+        let path = if given.is_absolute() || given.exists() {
+            given.to_path_buf()
+        } else if let Some(r) = self.resources.as_ref().filter(|r| r.join(given).exists()) {
+            r.join(given)
+        } else {
+            return Err(Error::new(format!("config_file {name}: no such file")));
+        };
+        let sc = Scenario::from_file(&path).map_err(|e| Error::new(format!("config_file: {e}")))?;
+        Ok(Some(sc))
+    }
+
+    /// Reads `config_file` and makes it the scenario.
+    fn load_config(&mut self, name: &str) -> Result<(), Error> {
+        self.file = self.read_config(name)?;
         self.config_file = name.to_string();
         Ok(())
     }
 
     /// The scenario in effect: config_file's (or the resources' default) with the parameters set.
     fn scenario(&self) -> Result<Scenario, crate::Error> {
-        let mut sc = self.file.as_ref().unwrap_or(&self.base).clone();
-        for (v, value) in VARIABLES.iter().zip(&self.overrides) {
-            if let Some(x) = *value {
-                parameters::set(&mut sc, v.vr, x);
-            }
-        }
-        if let Some(law) = self.bit_law {
-            sc.bit.law = law;
-        }
-        sc.validate()?;
-        Ok(sc)
+        let file = self.file.as_ref().unwrap_or(&self.base);
+        effective_scenario(file, &self.overrides, self.bit_law)
     }
 
     /// Builds the run (steady-drilling equilibrium) if it is not there yet, its stages
@@ -135,6 +160,7 @@ impl Drillstring {
             .scenario()
             .and_then(|sc| Simulation::from_scenario_reporting(&sc, &self.inputs, progress))
             .map_err(|e| Error::new(format!("initialization: {e}")))?;
+        self.built_from = self.scenario().map_or(0, |sc| scenario_hash(&sc));
         self.sensors = outputs::Sensors::at(&sim, |r| self.overrides[index(r)].unwrap_or(start(r)));
         self.sim = Some(sim);
         self.refresh_outputs();
@@ -173,6 +199,7 @@ impl fmi2::Model for Drillstring {
             outputs: Outputs::default(),
             sensors: outputs::Sensors::default(),
             profile_file: String::new(),
+            built_from: 0,
         })
     }
 
@@ -295,36 +322,65 @@ impl fmi2::Model for Drillstring {
             config_file: self.config_file.clone(),
             overrides: self.overrides.clone(),
             bit_law: self.bit_law,
+            scenario: self.sim.as_ref().map(|_| self.built_from),
             run: self.sim.as_ref().map(Simulation::save),
         }
     }
 
+    /// Everything is checked, and a run to restore into built, before anything of the instance
+    /// changes: a refused state leaves it as it was.
     fn restore(&mut self, s: &DrillstringState) -> Result<(), Error> {
         if s.overrides.len() != self.overrides.len() {
             return Err(Error::new("the state is of another FMU version"));
         }
-        let rebuild = self.config_file != s.config_file
-            || self.overrides != s.overrides
-            || self.bit_law != s.bit_law;
-        if self.config_file != s.config_file {
-            self.load_config(&s.config_file)?;
-        }
-        self.overrides = s.overrides.clone();
-        self.bit_law = s.bit_law;
-        self.inputs = s.inputs;
-        if rebuild {
+        let same_setup = self.config_file == s.config_file
+            && self.overrides == s.overrides
+            && self.bit_law == s.bit_law;
+        let file = if self.config_file == s.config_file {
+            self.file.clone()
+        } else {
+            self.read_config(&s.config_file)?
+        };
+        let (Some(run), Some(saved_hash)) = (&s.run, s.scenario) else {
+            self.file = file;
+            self.config_file = s.config_file.clone();
+            self.overrides = s.overrides.clone();
+            self.bit_law = s.bit_law;
+            self.inputs = s.inputs;
             self.sim = None;
+            return Ok(());
+        };
+        let sc = effective_scenario(file.as_ref().unwrap_or(&self.base), &s.overrides, s.bit_law)?;
+        let hash = scenario_hash(&sc);
+        if hash != saved_hash {
+            let name = if s.config_file.is_empty() {
+                "the embedded default"
+            } else {
+                &s.config_file
+            };
+            return Err(Error::new(format!(
+                "the state was computed with another scenario: {name} (with the state's \
+                 parameters) now has content hash {hash:08x}, the state's is {saved_hash:08x}"
+            )));
         }
-        match &s.run {
-            Some(run) => {
-                self.build(&mut |_| {})?;
-                if let Some(sim) = self.sim.as_mut() {
-                    sim.restore(run)?;
-                }
-                self.refresh_outputs();
+        match self.sim.as_mut().filter(|_| same_setup) {
+            Some(sim) => sim.restore(run)?,
+            None => {
+                let mut sim = Simulation::from_scenario(&sc, &s.inputs)
+                    .map_err(|e| Error::new(format!("restoring the state: {e}")))?;
+                sim.restore(run)?;
+                self.sensors =
+                    outputs::Sensors::at(&sim, |r| s.overrides[index(r)].unwrap_or(start(r)));
+                self.file = file;
+                self.config_file = s.config_file.clone();
+                self.overrides = s.overrides.clone();
+                self.bit_law = s.bit_law;
+                self.sim = Some(sim);
+                self.built_from = hash;
             }
-            None => self.sim = None,
         }
+        self.inputs = s.inputs;
+        self.refresh_outputs();
         Ok(())
     }
 

@@ -17,8 +17,10 @@ const SLOWEST_SPIN: f64 = 1e-3;
 
 /// The cut so far.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Cut {
     /// (t, Φ, B) records in a ring, the oldest at `head`.
+    #[serde(with = "crate::packed_floats::arrays")]
     records: Vec<[f64; 3]>,
     head: usize,
     /// (t, θ, B) after the last committed step.

@@ -30,6 +30,7 @@ pub struct BitState {
 /// The rock's axial force (upward along the hole) and torque (against the rotation) on the bit,
 /// with their derivatives for the Newton matrix.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BitLoad {
     /// Weight on bit F_WOB (N), positive when the rock pushes the bit up the hole.
     pub wob: f64,

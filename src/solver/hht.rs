@@ -89,6 +89,7 @@ const MAX_BACKOFF: u32 = 10;
 
 /// The step controller's memory (part of the saved state).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StepMemory {
     /// The step is h_max/2^level.
     pub level: u32,
@@ -200,6 +201,7 @@ impl Committed {
 /// matrix its factorization was computed from (modified Newton reuses it, so restoring it is
 /// what makes a restored run repeat the original bit for bit).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HhtState {
     /// Time (s).
     pub t: f64,
@@ -227,6 +229,7 @@ pub struct HhtState {
 /// The iteration matrix S = ∂I/∂q̈ + γh ∂I/∂q̇ + βh² ∂I/∂q + (1 + α)(γh ∂F/∂q̇ + βh² ∂F/∂q) at
 /// the state it was assembled at, and the mass matrix M = ∂I/∂q̈ there.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct IterationMatrix {
     /// The step size it was assembled for (s).
     pub h: f64,
@@ -383,24 +386,33 @@ impl Hht {
         h_max / f64::from(1u32 << self.control.level)
     }
 
-    /// Restores a saved state (of a model of the same size), refactoring its matrix.
-    pub fn restore(&mut self, saved: &HhtState) -> Result<(), StepError> {
+    /// Whether a saved state fits this integrator: its vectors and matrix of this model's sizes.
+    pub fn check(&self, saved: &HhtState) -> Result<(), StepError> {
         let n = self.state.q.len();
-        let sizes: [&[f64]; 5] = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
+        let sizes = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
         if sizes.iter().any(|x| x.len() != n) {
             return Err(StepError::Linear(format!(
                 "saved state has {} coordinates, the model {n}",
                 saved.q.len()
             )));
         }
+        if let Some(m) = &saved.matrix
+            && (m.values.len() != self.values.len() || m.mass.len() != self.values.len())
+        {
+            return Err(StepError::Linear("saved matrix has the wrong size".into()));
+        }
+        Ok(())
+    }
+
+    /// Restores a saved state (of a model of the same size, [`Hht::check`]), refactoring its
+    /// matrix.
+    pub fn restore(&mut self, saved: &HhtState) -> Result<(), StepError> {
+        self.check(saved)?;
+        let sizes: [&[f64]; 5] = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
         self.state.assign(saved.t, sizes);
         self.control = saved.control;
         self.lu_h = f64::NAN;
         if let Some(m) = &saved.matrix {
-            let n = self.values.len();
-            if m.values.len() != n || m.mass.len() != n {
-                return Err(StepError::Linear("saved matrix has the wrong size".into()));
-            }
             self.values.copy_from_slice(&m.values);
             self.mass.copy_from_slice(&m.mass);
             self.lu.factor(&self.values).map_err(StepError::Linear)?;

@@ -92,11 +92,11 @@ impl Model {
         };
         let full = match (self.steady_bit_load, d.steady) {
             (true, Some(s)) => BitLoad::constant(s.wob, s.tob),
-            _ => d.law.load(&d.cut, &state),
+            _ => d.law.load(&d.state.cut, &state),
         };
         // Statics ramps every external load together, the bit's with the weight.
         let load = full.scaled(self.load_scale);
-        d.load = load;
+        d.state.load = load;
         let b = self.bit_node();
         // The rock pushes up the hole axis and resists the rotation: external −F_WOB T, −T_TOB.
         for i in 0..3 {
@@ -243,18 +243,15 @@ impl Dynamics for Model {
     }
 
     fn checkpoint(&mut self) {
-        if let Some(d) = self.drilling.as_mut() {
-            d.checkpoint();
-        }
+        let mut backup = std::mem::take(&mut self.backup);
+        self.save_step(&mut backup);
+        self.backup = backup;
     }
 
     fn rollback(&mut self) {
-        if let Some(d) = self.drilling.as_mut() {
-            d.rollback();
-            if let Some(a) = d.autodriller {
-                self.top.feed = a.velocity;
-            }
-        }
+        let backup = std::mem::take(&mut self.backup);
+        self.restore_step(&backup);
+        self.backup = backup;
     }
 
     fn set_load_scale(&mut self, scale: f64) {

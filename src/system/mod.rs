@@ -21,7 +21,7 @@ pub use start::Origin;
 use crate::Error;
 use crate::beam::{ElementMatrix, NODE_DOFS};
 use crate::bit::{BitLaw, BitState};
-use crate::contact::{ContactParams, ContactState, WallContact};
+use crate::contact::{ContactMemory, ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingState};
 use crate::feed::Autodriller;
 use crate::imbalance::Imbalance;
@@ -68,6 +68,7 @@ pub struct TopDrive {
 
 /// The operator's commands (docs/fmi.md, "Inputs").
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Inputs {
     /// Top-drive angular speed (rad/s).
     pub top_drive_speed: f64,
@@ -87,6 +88,42 @@ impl Default for Inputs {
             block_velocity: c::BLOCK_VELOCITY.start,
         }
     }
+}
+
+/// What a step changes in the model: the feed, the hole axis at the bit, the contact's memory
+/// and the drilling process. The model checkpoints it at the start of every communication step
+/// and returns to it if the step fails (docs/guarantees.md).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepState {
+    /// The top's feed velocity in effect (m/s).
+    pub feed: f64,
+    /// Hole axis at the bit, tracked each step.
+    pub bit_axis: [f64; 3],
+    /// The contact points' depths, states and maxima; None without contact.
+    pub contact: Option<ContactMemory>,
+    /// The cut, the bit's load, the autodriller and the speed window; None without a bit.
+    pub drilling: Option<DrillingState>,
+}
+
+/// The model's state as one value: the inputs, where the run started, the configuration the
+/// damping was frozen at, and what a step changes. [`Model::save`] and [`Model::restore`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelState {
+    /// The inputs the run was last stepped with.
+    pub inputs: Inputs,
+    /// The bit's rotation angle at the start (rad), the zero of `bit_rotation_angle`.
+    pub bit_angle0: f64,
+    /// The top and the bit node's positions at the start (m; north, east, true vertical depth).
+    pub starts: [[f64; 3]; 2],
+    /// Measured depth of the bit at the start (m).
+    pub start_md: f64,
+    /// The configuration the Rayleigh damping was frozen at (the model's coordinates).
+    #[serde(with = "crate::packed_floats")]
+    pub damping_q: Vec<f64>,
+    /// What a step changes.
+    pub step: StepState,
 }
 
 /// The string as a [`Dynamics`](crate::solver::Dynamics): elastic, inertia, damping, gravity and nodal loads, and, if
@@ -123,6 +160,8 @@ pub struct Model {
     top_axis: [f64; 3],
     /// Hole axis at the bit, tracked each step.
     bit_axis: Vec3,
+    /// What a step changes, as it was at the start of the communication step.
+    backup: StepState,
 }
 
 impl Model {
@@ -154,6 +193,7 @@ impl Model {
             load_scale: 1.0,
             top_axis: [t.x, t.y, t.z],
             bit_axis,
+            backup: StepState::default(),
             top: TopDrive {
                 speed: 0.0,
                 feed: 0.0,
@@ -182,7 +222,7 @@ impl Model {
     pub fn with_autodriller(mut self, max_velocity: f64) -> Self {
         let compliance: f64 = self.string.elements.iter().map(|e| e.le / e.props.ea).sum();
         if let Some(d) = self.drilling.as_mut() {
-            d.autodriller = Some(Autodriller::tuned(1.0 / compliance, max_velocity));
+            d.state.autodriller = Some(Autodriller::tuned(1.0 / compliance, max_velocity));
         }
         self
     }
@@ -301,35 +341,100 @@ impl Model {
         self.top.speed = inputs.top_drive_speed;
         self.block_velocity = inputs.block_velocity;
         self.wob_setpoint = inputs.wob_setpoint;
-        match self.drilling.as_ref().and_then(|d| d.autodriller) {
+        match self.drilling.as_ref().and_then(|d| d.state.autodriller) {
             Some(a) => self.top.feed = a.velocity,
             None => self.top.feed = inputs.block_velocity,
         }
     }
 
-    /// Restores the contact points' tracked depths, states and maxima of a saved run, and the
-    /// hole sections under them.
-    pub fn restore_contact(
-        &mut self,
-        md: &[f64],
-        states: &[ContactState],
-        maxima: &[[f64; 3]],
-    ) -> Result<(), Error> {
-        if let Some(c) = self.contact.as_mut() {
-            c.restore(md, states, maxima)?;
-            c.relocate(&self.path);
+    /// The model's state.
+    pub fn save(&self) -> ModelState {
+        let mut step = StepState::default();
+        self.save_step(&mut step);
+        ModelState {
+            inputs: self.inputs(),
+            bit_angle0: self.origin.bit_angle,
+            starts: self.origin.positions.map(|v| [v.x, v.y, v.z]),
+            start_md: self.origin.md,
+            damping_q: self.damping_q.clone(),
+            step,
         }
+    }
+
+    /// Restores a saved state of a model built the same way. Everything is checked first: a
+    /// state that is refused changes nothing.
+    pub fn restore(&mut self, s: &ModelState) -> Result<(), Error> {
+        if s.damping_q.len() != self.damping_q.len() {
+            return Err(Error::State(format!(
+                "saved state is of a model with {} coordinates, this one has {}",
+                s.damping_q.len(),
+                self.damping_q.len()
+            )));
+        }
+        self.check_step(&s.step)?;
+        if self.damping_q != s.damping_q {
+            self.freeze_damping(&s.damping_q);
+        }
+        self.set_inputs(&s.inputs);
+        self.origin = Origin {
+            bit_angle: s.bit_angle0,
+            positions: s.starts.map(Vec3::from),
+            md: s.start_md,
+        };
+        self.restore_step(&s.step);
         Ok(())
     }
 
-    /// Restores the drilling process of a saved run: both drilling, or neither.
-    pub fn restore_drilling(&mut self, saved: Option<&DrillingState>) -> Result<(), Error> {
-        match (self.drilling.as_mut(), saved) {
-            (Some(d), Some(saved)) => d.restore(saved),
+    /// What a step changes, into `s` (without allocating once `s` has this model's sizes).
+    fn save_step(&self, s: &mut StepState) {
+        s.feed = self.top.feed;
+        s.bit_axis = [self.bit_axis.x, self.bit_axis.y, self.bit_axis.z];
+        match (&self.contact, &mut s.contact) {
+            (Some(c), Some(m)) => c.save_into(m),
+            (c, m) => *m = c.as_ref().map(WallContact::save),
+        }
+        match (&self.drilling, &mut s.drilling) {
+            (Some(d), Some(m)) => m.copy_from(&d.state),
+            (d, m) => *m = d.as_ref().map(|d| d.state.clone()),
+        }
+    }
+
+    /// Whether `s` fits this model: contact and drilling both there or both not, of the same
+    /// sizes, with valid histories.
+    fn check_step(&self, s: &StepState) -> Result<(), Error> {
+        let finite = s.bit_axis.iter().chain([&s.feed]).all(|x| x.is_finite());
+        if !finite {
+            return Err(Error::State(
+                "saved state: the feed or the bit axis is not finite".into(),
+            ));
+        }
+        match (&self.contact, &s.contact) {
+            (Some(c), Some(m)) => c.check(m)?,
+            (None, None) => {}
+            _ => {
+                return Err(Error::State(
+                    "saved state: models with and without wall contact differ".into(),
+                ));
+            }
+        }
+        match (&self.drilling, &s.drilling) {
+            (Some(d), Some(m)) => d.state.check(m),
             (None, None) => Ok(()),
             _ => Err(Error::State(
                 "saved state: drilling and not drilling models differ".into(),
             )),
+        }
+    }
+
+    /// Returns to a checked [`StepState`].
+    fn restore_step(&mut self, s: &StepState) {
+        self.top.feed = s.feed;
+        self.bit_axis = Vec3::from(s.bit_axis);
+        if let (Some(c), Some(m)) = (self.contact.as_mut(), &s.contact) {
+            c.restore(m, &self.path);
+        }
+        if let (Some(d), Some(m)) = (self.drilling.as_mut(), &s.drilling) {
+            d.state.copy_from(m);
         }
     }
 }

@@ -92,21 +92,16 @@ impl Model {
     pub fn start_feed(&mut self, hook_load: f64) {
         if let Some(d) = self.drilling.as_mut() {
             let steady = d.steady.unwrap_or_default();
-            if let Some(a) = d.autodriller.as_mut() {
+            if let Some(a) = d.state.autodriller.as_mut() {
                 a.start(hook_load, steady.wob, steady.rop);
             }
-            d.checkpoint();
         }
+        self.checkpoint();
     }
 
     /// Where the run started.
     pub fn origin(&self) -> Origin {
         self.origin
-    }
-
-    /// Restores the start of a saved run.
-    pub fn restore_origin(&mut self, origin: Origin) {
-        self.origin = origin;
     }
 
     /// Steady drilling at the inputs (the autodriller's setpoint, or the block velocity): the

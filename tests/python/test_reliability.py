@@ -95,14 +95,14 @@ def test_header_names_format_guid_length_and_crc(saved, md):
     blob, _ = saved
     head = header_len(md.guid)
     assert blob[:8] == b"DSFMUST\0"
-    assert struct.unpack_from("<II", blob, 8) == (3, len(md.guid))
+    assert struct.unpack_from("<II", blob, 8) == (4, len(md.guid))
     assert blob[16:16 + len(md.guid)].decode() == md.guid
     length, crc = struct.unpack_from("<QI", blob, head - 12)
     payload = blob[head:]
     assert length == len(payload)
     # The FMU's CRC-32 is zlib's (CRC-32/IEEE), computed independently here.
     assert crc == zlib.crc32(payload)
-    assert json.loads(payload)["run"]["hht"]["t"] == pytest.approx(0.1, abs=1e-12)
+    assert json.loads(payload)["model"]["run"]["hht"]["t"] == pytest.approx(0.1, abs=1e-12)
 
 
 def test_truncated_and_doubled_streams_are_refused(saved, target, md):
@@ -158,7 +158,7 @@ def test_other_fmu_and_older_format_are_refused(saved, target, md):
     refuse(target, other, "GUID mismatch", OTHER_GUID, md.guid)
     # A version 2 stream: magic, version 2, the JSON.
     v2 = b"DSFMUST\0" + struct.pack("<I", 2) + blob[head:]
-    refuse(target, v2, "format version mismatch", "version 2", "reads version 3")
+    refuse(target, v2, "format version mismatch", "version 2", "reads version 4")
     # A well-formed envelope (right length and CRC) around something that is not a state.
     payload = b'{"phase":"Instantiated"}'
     forged = blob[:head - 12] + struct.pack("<QI", len(payload), zlib.crc32(payload)) + payload

@@ -59,6 +59,7 @@ impl Controller {
 
 /// The drive's parameters (the FMU's parameters of the same names).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Tuning {
     /// The controller.
     pub controller: Controller,
@@ -127,6 +128,7 @@ impl Law {
 
 /// The drive's state: speed and the integral term's torque.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DriveState {
     /// ω (rad/s).
     pub speed: f64,

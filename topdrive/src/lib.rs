@@ -51,6 +51,7 @@ pub struct TopDriveModel {
 
 /// TopDrive's FMU state.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TopDriveState {
     tuning: Tuning,
     setpoint: f64,

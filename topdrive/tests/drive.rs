@@ -224,7 +224,7 @@ fn the_fmu_steps_resets_and_round_trips_its_state() {
     assert!(speed < 3.0, "a rising load slows the drive: {speed}");
     assert_eq!(inst.do_step(0.5, 0.5), Status::Ok);
     let after = get(&mut inst, vr::TOP_DRIVE_SPEED);
-    let restored = inst.deserialize(&bytes).unwrap();
+    let restored = inst.deserialize(bytes).unwrap();
     assert_eq!(inst.set_state(&restored), Status::Ok);
     assert_eq!(get(&mut inst, vr::TOP_DRIVE_SPEED), speed);
     assert_eq!(inst.do_step(0.5, 0.5), Status::Ok);

@@ -135,17 +135,16 @@ impl Drilling {
     }
 
     /// After a committed step of length h ending at t in state s: the bottom advances, the
-    /// speed window and the autodriller take their samples. Returns the block velocity the
-    /// autodriller commands, if it feeds.
-    pub fn end_step(&mut self, t: f64, h: f64, s: &BitState, hook_load: f64) -> Option<f64> {
+    /// speed window and the autodriller (if it feeds) take their samples.
+    pub fn end_step(&mut self, t: f64, h: f64, s: &BitState, hook_load: f64) {
         let st = &mut self.state;
         st.load = self.law.load(&st.cut, s);
         let bottom = self.law.bottom_after(&st.cut, h, s, &st.load);
         st.cut.commit(t, s.angle, bottom);
         st.speed.push(h, s.spin);
-        st.autodriller
-            .as_mut()
-            .map(|a| a.update(h, hook_load, s.wob_setpoint))
+        if let Some(a) = st.autodriller.as_mut() {
+            a.update(h, hook_load, s.wob_setpoint);
+        }
     }
 
     /// The outputs at state s.

@@ -306,7 +306,7 @@ impl Simulation {
             max_friction_force: max_of(|s| s.friction_force),
             max_penetration: max_of(|s| s.penetration),
             hole_depth: m.origin().md + drilling.bottom,
-            feed_velocity: m.top().feed,
+            feed_velocity: m.top().feed(),
             steps_taken: self.hht.steps_taken() as f64,
             drilling,
         }

@@ -199,7 +199,7 @@ fn released_at_rest_the_string_falls_freely_sideways_in_axial_equilibrium() {
         sim.step(t / 8.0).unwrap();
     }
     let q = sim.hht().q();
-    let feed = sim.model().top().feed;
+    let feed = sim.model().top().feed();
     for (&i, f) in mid.iter().zip(&frames) {
         let moved = node_position(q, i) - node_position(&q0, i);
         let along = moved.dot(&f.tangent);

@@ -194,14 +194,7 @@ impl Dynamics for Model {
     }
 
     fn drive(&self, _t: f64, h: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
-        for i in 0..3 {
-            q[i] += self.top.feed * h * self.top_axis[i];
-            v[i] = self.top.feed * self.top_axis[i];
-        }
-        q[3] += self.top.speed * h;
-        v[3] = self.top.speed;
-        v[4..FIRST_FREE].fill(0.0);
-        a[..FIRST_FREE].fill(0.0);
+        self.top.drive(h, q, v, a, FIRST_FREE);
     }
 
     fn evaluate(
@@ -235,10 +228,13 @@ impl Dynamics for Model {
         }
         let state = self.bit_state(step.q, step.v);
         let hook_load = self.hook_load(|i| step.inertia[i] + step.forces[i]);
-        if let Some(d) = self.drilling.as_mut()
-            && let Some(feed) = d.end_step(step.t, step.h, &state, hook_load)
-        {
-            self.top.feed = feed;
+        if let Some(d) = self.drilling.as_mut() {
+            d.end_step(step.t, step.h, &state, hook_load);
+            // The autodriller's new command is the feed; a block-velocity feed changes only
+            // with the inputs.
+            if d.state.autodriller.is_some() {
+                self.top.follow(d.state.autodriller.as_ref());
+            }
         }
     }
 

@@ -14,9 +14,11 @@
 pub(crate) mod build;
 mod loads;
 mod start;
+mod top;
 
 pub use loads::ReferenceKernels;
 pub use start::Origin;
+pub use top::Top;
 
 use crate::Error;
 use crate::beam::{ElementMatrix, NODE_DOFS};
@@ -55,15 +57,6 @@ impl Default for StringParams {
             rayleigh_beta: c::RAYLEIGH_BETA.start,
         }
     }
-}
-
-/// The top drive: spin rate and axial feed of the top node along the hole axis.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TopDrive {
-    /// Angular speed (rad/s).
-    pub speed: f64,
-    /// Feed velocity along the top tangent, positive down the hole (m/s).
-    pub feed: f64,
 }
 
 /// The operator's commands (docs/fmi.md, "Inputs").
@@ -131,7 +124,7 @@ pub struct ModelState {
 pub struct Model {
     string: DrillString,
     params: StringParams,
-    top: TopDrive,
+    top: Top,
     /// Constant nodal loads over all coordinates (forces on r, torques on θ).
     nodal_loads: Vec<f64>,
     /// Moments (N·m, global vector) applied at nodes through their slope.
@@ -144,8 +137,6 @@ pub struct Model {
     imbalance: Option<Imbalance>,
     /// The WOB setpoint (N): the autodriller's, and the prescribed law's W0.
     wob_setpoint: f64,
-    /// The block velocity input (m/s): the feed unless the autodriller feeds.
-    block_velocity: f64,
     /// Statics balances the revolution-averaged loads: the start's steady bit load, a constant
     /// force, and no imbalance (its rotating load averages to zero).
     steady_bit_load: bool,
@@ -157,7 +148,6 @@ pub struct Model {
     /// The configuration the damping was frozen at.
     damping_q: Vec<f64>,
     load_scale: f64,
-    top_axis: [f64; 3],
     /// Hole axis at the bit, tracked each step.
     bit_axis: Vec3,
     /// What a step changes, as it was at the start of the communication step.
@@ -185,19 +175,14 @@ impl Model {
             drilling: None,
             imbalance: None,
             wob_setpoint: 0.0,
-            block_velocity: 0.0,
             steady_bit_load: false,
             origin: Origin::default(),
             path: path.clone(),
             weight,
             load_scale: 1.0,
-            top_axis: [t.x, t.y, t.z],
             bit_axis,
             backup: StepState::default(),
-            top: TopDrive {
-                speed: 0.0,
-                feed: 0.0,
-            },
+            top: Top::new([t.x, t.y, t.z]),
             params,
             string,
         }
@@ -255,9 +240,9 @@ impl Model {
         &self.path
     }
 
-    /// The top drive's speed and feed in effect.
-    pub fn top(&self) -> TopDrive {
-        self.top
+    /// The top of the string: its drive and its feed.
+    pub fn top(&self) -> &Top {
+        &self.top
     }
 
     /// Sets the top drive's speed (rad/s), leaving the feed and the WOB setpoint.
@@ -318,12 +303,12 @@ impl Model {
     /// The axial force the hook carries: minus the top drive's reaction (row i of I + F) along
     /// the hole axis at the top.
     pub fn hook_load(&self, reaction: impl Fn(usize) -> f64) -> f64 {
-        -(0..3).map(|i| reaction(i) * self.top_axis[i]).sum::<f64>()
+        self.top.hook_load(reaction)
     }
 
     /// Hole axis at the top and at the bit.
     pub fn axes(&self) -> (Vec3, Vec3) {
-        (Vec3::from(self.top_axis), self.bit_axis)
+        (Vec3::from(self.top.axis()), self.bit_axis)
     }
 
     /// The operator's commands in effect.
@@ -331,7 +316,7 @@ impl Model {
         Inputs {
             top_drive_speed: self.top.speed,
             wob_setpoint: self.wob_setpoint,
-            block_velocity: self.block_velocity,
+            block_velocity: self.top.block_velocity,
         }
     }
 
@@ -339,12 +324,13 @@ impl Model {
     /// autodriller does.
     pub fn set_inputs(&mut self, inputs: &Inputs) {
         self.top.speed = inputs.top_drive_speed;
-        self.block_velocity = inputs.block_velocity;
+        self.top.block_velocity = inputs.block_velocity;
         self.wob_setpoint = inputs.wob_setpoint;
-        match self.drilling.as_ref().and_then(|d| d.state.autodriller) {
-            Some(a) => self.top.feed = a.velocity,
-            None => self.top.feed = inputs.block_velocity,
-        }
+        let autodriller = self
+            .drilling
+            .as_ref()
+            .and_then(|d| d.state.autodriller.as_ref());
+        self.top.follow(autodriller);
     }
 
     /// The model's state.
@@ -387,7 +373,7 @@ impl Model {
 
     /// What a step changes, into `s` (without allocating once `s` has this model's sizes).
     fn save_step(&self, s: &mut StepState) {
-        s.feed = self.top.feed;
+        s.feed = self.top.feed();
         s.bit_axis = [self.bit_axis.x, self.bit_axis.y, self.bit_axis.z];
         match (&self.contact, &mut s.contact) {
             (Some(c), Some(m)) => c.save_into(m),
@@ -428,7 +414,7 @@ impl Model {
 
     /// Returns to a checked [`StepState`].
     fn restore_step(&mut self, s: &StepState) {
-        self.top.feed = s.feed;
+        self.top.set_feed(s.feed);
         self.bit_axis = Vec3::from(s.bit_axis);
         if let (Some(c), Some(m)) = (self.contact.as_mut(), &s.contact) {
             c.restore(m, &self.path);

@@ -107,9 +107,10 @@ impl Model {
     /// Steady drilling at the inputs (the autodriller's setpoint, or the block velocity): the
     /// string is fed at its ROP and statics balances its load.
     fn steady_drilling(&mut self) -> Result<(), Error> {
-        let (spin, w0, vb) = (self.top.speed, self.wob_setpoint, self.block_velocity);
+        let (spin, w0, vb) = (self.top.speed, self.wob_setpoint, self.top.block_velocity);
         if let Some(d) = self.drilling.as_mut() {
-            self.top.feed = d.steady_at(spin, w0, vb)?.rop;
+            let rop = d.steady_at(spin, w0, vb)?.rop;
+            self.top.set_feed(rop);
         }
         Ok(())
     }
@@ -178,7 +179,7 @@ impl Model {
         for (i, &md) in self.string.node_md.iter().enumerate() {
             let t = self.path.at(md).tangent;
             for k in 0..3 {
-                v[NODE_DOFS * i + k] = self.top.feed * t[k];
+                v[NODE_DOFS * i + k] = self.top.feed() * t[k];
             }
             v[NODE_DOFS * i + 3] = self.top.speed;
         }

@@ -3,7 +3,7 @@
 //! SI units, angles in degrees where the key says `_deg`.
 //!
 //! A scenario file describes the well, the string and the mesh. The model constants that are FMI
-//! parameters ([`PARAMETER_KEYS`]) are not scenario keys: the file is refused if it sets one, so
+//! parameters ([`MODEL_CONSTANTS`]) are not scenario keys: the file is refused if it sets one, so
 //! that an importer writing every parameter's start value cannot silently replace a file's value
 //! (docs/fmi.md, "Parameters and the scenario file"). They stay fields of [`Scenario`] for the
 //! Rust API, with the parameters' defaults and ranges ([`crate::constants`]).
@@ -366,48 +366,132 @@ block!(
     }
 );
 
-/// The model constants that are FMI parameters, as scenario keys with their parameter. A
-/// scenario file that sets one is refused ([`Scenario::from_json`]); the FMU sets the
-/// [`Scenario`]'s field from the parameter.
-pub const PARAMETER_KEYS: [(&str, &str); 29] = [
-    ("contact.stiffness", "contact_stiffness"),
-    ("contact.exponent", "contact_exponent"),
-    ("contact.damping", "contact_damping"),
-    ("contact.hc_damping", "contact_hc_damping"),
-    ("friction.coefficient", "friction_coefficient"),
-    ("damping.rayleigh_alpha", "rayleigh_alpha"),
-    ("damping.rayleigh_beta", "rayleigh_beta"),
-    ("bit.law", "bit_law"),
-    ("bit.kf", "bit_kf"),
-    ("bit.x0", "bit_x0"),
-    ("bit.mu", "bit_mu"),
-    ("bit.alpha1", "bit_alpha1"),
-    ("bit.alpha2", "bit_alpha2"),
-    ("bit.drillability", "formation_drillability"),
-    ("bit.rock_specific_energy", "rock_specific_energy"),
-    ("bit.cutting_force_ratio", "cutting_force_ratio"),
-    ("bit.contact_stress", "contact_stress"),
-    ("bit.wear_length", "wear_length"),
-    ("bit.wear_friction", "wear_friction"),
-    ("bit.bit_geometry", "bit_geometry"),
-    ("bit.blades", "blades"),
-    ("feed.autodriller", "autodriller"),
-    ("feed.max_block_velocity", "max_block_velocity"),
-    ("feed.ssi_window", "ssi_window"),
-    ("solver.internal_step", "internal_step"),
-    ("solver.step_tolerance", "step_tolerance"),
-    ("solver.hht_alpha", "hht_alpha"),
-    ("mud.density", "mud_density"),
-    ("limits.memory_budget", "memory_budget"),
-];
+/// A model constant that is an FMI parameter: its scenario key, its parameter's name and, if
+/// it is a number, its constant (default, range) and its field in a [`Scenario`]. A scenario
+/// file that sets the key is refused ([`Scenario::from_json`]); the FMU sets the field from the
+/// parameter; [`Scenario::validate`] checks it against the constant's range.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelConstant {
+    /// The scenario key, `block.field`.
+    pub key: &'static str,
+    /// The FMI parameter's name.
+    pub parameter: &'static str,
+    /// The number's constant and field; None for the bit law (a String parameter).
+    pub number: Option<NumberField>,
+}
 
-/// Refuses a scenario text that sets a model constant of [`PARAMETER_KEYS`], naming the key and
+/// A numeric model constant's range and its field in a scenario (integers and booleans as
+/// f64, as the FMI layer passes them).
+#[derive(Clone, Copy, Debug)]
+pub struct NumberField {
+    /// Name, default and valid range.
+    pub constant: &'static Constant,
+    /// The field's value.
+    pub get: fn(&Scenario) -> f64,
+    /// Sets the field (the value checked against the range before).
+    pub set: fn(&mut Scenario, f64),
+}
+
+/// A scenario field's type as an FMI number.
+trait AsNumber {
+    fn to_number(&self) -> f64;
+    fn from_number(x: f64) -> Self;
+}
+
+impl AsNumber for f64 {
+    fn to_number(&self) -> f64 {
+        *self
+    }
+    fn from_number(x: f64) -> Self {
+        x
+    }
+}
+
+impl AsNumber for u32 {
+    fn to_number(&self) -> f64 {
+        f64::from(*self)
+    }
+    fn from_number(x: f64) -> Self {
+        x as u32
+    }
+}
+
+impl AsNumber for bool {
+    fn to_number(&self) -> f64 {
+        f64::from(u8::from(*self))
+    }
+    fn from_number(x: f64) -> Self {
+        x != 0.0
+    }
+}
+
+/// The table: each numeric constant's key, its constant and its field, written once.
+macro_rules! model_constants {
+    ($($key:literal => $constant:ident : $($field:ident).+;)*) => {
+        /// Every model constant that is an FMI parameter (docs/fmi.md, "Parameters and the
+        /// scenario file").
+        pub const MODEL_CONSTANTS: &[ModelConstant] = &[
+            ModelConstant {
+                key: "bit.law",
+                parameter: "bit_law",
+                number: None,
+            },
+            $(ModelConstant {
+                key: $key,
+                parameter: c::$constant.name,
+                number: Some(NumberField {
+                    constant: &c::$constant,
+                    get: |s| AsNumber::to_number(&s.$($field).+),
+                    set: |s, x| s.$($field).+ = AsNumber::from_number(x),
+                }),
+            },)*
+        ];
+    };
+}
+
+model_constants! {
+    "contact.stiffness" => CONTACT_STIFFNESS: contact.stiffness;
+    "contact.exponent" => CONTACT_EXPONENT: contact.exponent;
+    "contact.damping" => CONTACT_DAMPING: contact.damping;
+    "contact.hc_damping" => CONTACT_HC_DAMPING: contact.hc_damping;
+    "friction.coefficient" => FRICTION_COEFFICIENT: friction.coefficient;
+    "damping.rayleigh_alpha" => RAYLEIGH_ALPHA: damping.rayleigh_alpha;
+    "damping.rayleigh_beta" => RAYLEIGH_BETA: damping.rayleigh_beta;
+    "bit.kf" => BIT_KF: bit.kf;
+    "bit.x0" => BIT_X0: bit.x0;
+    "bit.mu" => BIT_MU: bit.mu;
+    "bit.alpha1" => BIT_ALPHA1: bit.alpha1;
+    "bit.alpha2" => BIT_ALPHA2: bit.alpha2;
+    "bit.drillability" => FORMATION_DRILLABILITY: bit.drillability;
+    "bit.rock_specific_energy" => ROCK_SPECIFIC_ENERGY: bit.rock_specific_energy;
+    "bit.cutting_force_ratio" => CUTTING_FORCE_RATIO: bit.cutting_force_ratio;
+    "bit.contact_stress" => CONTACT_STRESS: bit.contact_stress;
+    "bit.wear_length" => WEAR_LENGTH: bit.wear_length;
+    "bit.wear_friction" => WEAR_FRICTION: bit.wear_friction;
+    "bit.bit_geometry" => BIT_GEOMETRY: bit.bit_geometry;
+    "bit.blades" => BLADES: bit.blades;
+    "feed.autodriller" => AUTODRILLER: feed.autodriller;
+    "feed.max_block_velocity" => MAX_BLOCK_VELOCITY: feed.max_block_velocity;
+    "feed.ssi_window" => SSI_WINDOW: feed.ssi_window;
+    "solver.internal_step" => INTERNAL_STEP: solver.internal_step;
+    "solver.step_tolerance" => STEP_TOLERANCE: solver.step_tolerance;
+    "solver.hht_alpha" => HHT_ALPHA: solver.hht_alpha;
+    "mud.density" => MUD_DENSITY: mud.density;
+    "limits.memory_budget" => MEMORY_BUDGET: limits.memory_budget;
+}
+
+/// The model constant an FMI parameter of this name sets, if it is one.
+pub fn model_constant(parameter: &str) -> Option<&'static ModelConstant> {
+    MODEL_CONSTANTS.iter().find(|m| m.parameter == parameter)
+}
+
+/// Refuses a scenario text that sets a model constant of [`MODEL_CONSTANTS`], naming the key and
 /// the parameter. Text that is not a JSON object is left to the typed parse to report.
 fn refuse_parameter_keys(text: &str) -> Result<(), Error> {
     let Ok(serde_json::Value::Object(top)) = serde_json::from_str(text) else {
         return Ok(());
     };
-    for (key, parameter) in PARAMETER_KEYS {
+    for &ModelConstant { key, parameter, .. } in MODEL_CONSTANTS {
         let (block, field) = key.split_once('.').expect("keys are block.field");
         if top.get(block).and_then(|b| b.get(field)).is_some() {
             return err(format!(
@@ -598,63 +682,20 @@ impl Scenario {
         check("material.poisson_ratio", m.poisson_ratio, -1.0, false, 0.5)?;
         check("material.density", m.density, 0.0, false, 1e5)?;
         let k = &self.contact;
-        check_constant("contact.stiffness", k.stiffness, &c::CONTACT_STIFFNESS)?;
-        check_constant("contact.exponent", k.exponent, &c::CONTACT_EXPONENT)?;
-        check_constant("contact.damping", k.damping, &c::CONTACT_DAMPING)?;
-        check_constant("contact.hc_damping", k.hc_damping, &c::CONTACT_HC_DAMPING)?;
         if k.points_per_element == 0 || k.points_per_element > 50 {
             return err(format!(
                 "contact.points_per_element must be 1 to 50, got {}",
                 k.points_per_element
             ));
         }
-        let f = &self.friction;
-        check_constant(
-            "friction.coefficient",
-            f.coefficient,
-            &c::FRICTION_COEFFICIENT,
+        check(
+            "friction.slip_velocity",
+            self.friction.slip_velocity,
+            0.0,
+            false,
+            10.0,
         )?;
-        check("friction.slip_velocity", f.slip_velocity, 0.0, false, 10.0)?;
-        let d = &self.damping;
-        check_constant(
-            "damping.rayleigh_alpha",
-            d.rayleigh_alpha,
-            &c::RAYLEIGH_ALPHA,
-        )?;
-        check_constant("damping.rayleigh_beta", d.rayleigh_beta, &c::RAYLEIGH_BETA)?;
-        let b = &self.bit;
-        check_constant("bit.kf", b.kf, &c::BIT_KF)?;
-        check_constant("bit.x0", b.x0, &c::BIT_X0)?;
-        check_constant("bit.mu", b.mu, &c::BIT_MU)?;
-        check_constant("bit.alpha1", b.alpha1, &c::BIT_ALPHA1)?;
-        check_constant("bit.alpha2", b.alpha2, &c::BIT_ALPHA2)?;
-        check_constant(
-            "bit.drillability",
-            b.drillability,
-            &c::FORMATION_DRILLABILITY,
-        )?;
-        let rock = b.rock_specific_energy;
-        check_constant("bit.rock_specific_energy", rock, &c::ROCK_SPECIFIC_ENERGY)?;
-        let zeta = b.cutting_force_ratio;
-        check_constant("bit.cutting_force_ratio", zeta, &c::CUTTING_FORCE_RATIO)?;
-        check_constant("bit.contact_stress", b.contact_stress, &c::CONTACT_STRESS)?;
-        check_constant("bit.wear_length", b.wear_length, &c::WEAR_LENGTH)?;
-        check_constant("bit.wear_friction", b.wear_friction, &c::WEAR_FRICTION)?;
-        check_constant("bit.bit_geometry", b.bit_geometry, &c::BIT_GEOMETRY)?;
-        check_constant("bit.blades", f64::from(b.blades), &c::BLADES)?;
-        let feed = &self.feed;
-        let vmax = feed.max_block_velocity;
-        check_constant("feed.max_block_velocity", vmax, &c::MAX_BLOCK_VELOCITY)?;
-        check_constant("feed.ssi_window", feed.ssi_window, &c::SSI_WINDOW)?;
-        let sv = &self.solver;
-        check_constant("solver.internal_step", sv.internal_step, &c::INTERNAL_STEP)?;
-        check_constant("solver.hht_alpha", sv.hht_alpha, &c::HHT_ALPHA)?;
-        check("solver.tolerance", sv.tolerance, 0.0, false, 1e-1)?;
-        check_constant(
-            "solver.step_tolerance",
-            sv.step_tolerance,
-            &c::STEP_TOLERANCE,
-        )?;
+        check("solver.tolerance", self.solver.tolerance, 0.0, false, 1e-1)?;
         let m = &self.mesh;
         check(
             "mesh.max_element_length",
@@ -665,12 +706,11 @@ impl Scenario {
         )?;
         check("mesh.max_frequency", m.max_frequency, 0.0, true, 10_000.0)?;
         check("mesh.return_decay", m.return_decay, 0.0, true, 100.0)?;
-        check_constant("mud.density", self.mud.density, &c::MUD_DENSITY)?;
-        check_constant(
-            "limits.memory_budget",
-            self.limits.memory_budget,
-            &c::MEMORY_BUDGET,
-        )?;
+        for m in MODEL_CONSTANTS {
+            if let Some(n) = m.number {
+                check_constant(m.key, (n.get)(self), n.constant)?;
+            }
+        }
         Ok(())
     }
 }

@@ -2,10 +2,10 @@
 //! error, the survey from CSV, and the model built from it (docs/scenario.md).
 
 use drillstring::adapter::VARIABLES;
-use drillstring::config::{BitLawKind, DEFAULT_SCENARIO, PARAMETER_KEYS, Scenario};
+use drillstring::config::{BitLawKind, DEFAULT_SCENARIO, MODEL_CONSTANTS, Scenario};
 use drillstring::constants;
 use drillstring::system::Model;
-use fmi2::Causality;
+use fmi2::{Causality, Kind};
 
 fn with(edit: impl Fn(&mut serde_json::Value)) -> String {
     let mut v: serde_json::Value = serde_json::from_str(DEFAULT_SCENARIO).unwrap();
@@ -160,17 +160,22 @@ fn ellipse_sections_and_csv_survey() {
 /// and the scenario file"): a file that sets one is refused, naming the key and the parameter.
 #[test]
 fn model_constants_are_refused_naming_the_parameter() {
-    for (key, parameter) in PARAMETER_KEYS {
-        let (block, field) = key.split_once('.').unwrap();
+    for m in MODEL_CONSTANTS {
+        let (block, field) = m.key.split_once('.').unwrap();
         let e = error_of(&with(|v| v[block][field] = 1.0.into()));
-        assert!(e.contains(key) && e.contains(parameter), "{key}: {e}");
+        assert!(
+            e.contains(m.key) && e.contains(m.parameter),
+            "{}: {e}",
+            m.key
+        );
     }
 }
 
-/// PARAMETER_KEYS names every model-constant parameter of the model description, and only those:
-/// the parameters that are not model constants are the sensor depths and the two file names.
+/// MODEL_CONSTANTS names every model-constant parameter of the model description, and only
+/// those: the parameters that are not model constants are the sensor depths and the two file
+/// names.
 #[test]
-fn parameter_keys_are_the_model_constant_parameters() {
+fn the_table_is_the_model_constant_parameters() {
     let others = [
         "sensor_depth_1",
         "sensor_depth_2",
@@ -184,10 +189,81 @@ fn parameter_keys_are_the_model_constant_parameters() {
         .filter(|v| v.causality == Causality::Parameter && !others.contains(&v.name))
         .map(|v| v.name)
         .collect();
-    let mut keys: Vec<&str> = PARAMETER_KEYS.iter().map(|(_, p)| *p).collect();
+    let mut keys: Vec<&str> = MODEL_CONSTANTS.iter().map(|m| m.parameter).collect();
     params.sort_unstable();
     keys.sort_unstable();
     assert_eq!(params, keys);
+}
+
+/// Every numeric entry, checked against the model description and the scenario's own parse:
+/// its constant is its variable's start and range; its key, read by serde into a scenario, is
+/// the field it gets and sets; the scenario's default is the start; and a value outside the
+/// range is refused naming the key.
+#[test]
+fn every_model_constant_is_its_variable_its_key_and_its_range() {
+    let numbers: Vec<_> = MODEL_CONSTANTS
+        .iter()
+        .filter_map(|m| m.number.map(|n| (m, n)))
+        .collect();
+    assert_eq!(
+        numbers.len(),
+        MODEL_CONSTANTS.len() - 1,
+        "all but the bit law"
+    );
+    let defaults = Scenario::paper();
+    for (m, n) in numbers {
+        let var = VARIABLES.iter().find(|v| v.name == m.parameter).unwrap();
+        let c = n.constant;
+        assert_eq!(
+            (c.start, c.min, c.max),
+            (var.start, var.min, var.max),
+            "{}",
+            m.key
+        );
+        assert_eq!(
+            (n.get)(&defaults),
+            c.start,
+            "{}: the scenario's default",
+            m.key
+        );
+        // A valid value other than the default, typed as the variable is.
+        let (lo, hi) = (c.min.max(-1e6), c.max.min(c.min.max(0.0) + 1e6));
+        let mut x = lo + 0.37 * (hi - lo);
+        let json = match var.kind {
+            Kind::Boolean => {
+                x = 1.0 - c.start;
+                serde_json::Value::from(x != 0.0)
+            }
+            Kind::Integer => {
+                x = x.round();
+                serde_json::Value::from(x as u32)
+            }
+            _ => serde_json::Value::from(x),
+        };
+        assert!(c.admits(x) && x != c.start, "{}: {x}", m.key);
+        let (block, field) = m.key.split_once('.').unwrap();
+        let mut v: serde_json::Value = serde_json::from_str(DEFAULT_SCENARIO).unwrap();
+        if v.get(block).is_none() {
+            v[block] = serde_json::json!({});
+        }
+        v[block][field] = json;
+        let parsed: Scenario = serde_json::from_value(v).unwrap();
+        assert_eq!((n.get)(&parsed), x, "{}: the key is the field", m.key);
+        let mut set = defaults.clone();
+        (n.set)(&mut set, x);
+        assert_eq!(set, parsed, "{}: set writes the key's field", m.key);
+        assert!(set.validate().is_ok());
+        if var.kind != Kind::Boolean {
+            let outside = if c.max.is_finite() {
+                c.max * 2.0 + 1.0
+            } else {
+                c.min - 1.0
+            };
+            (n.set)(&mut set, outside);
+            let e = set.validate().unwrap_err().to_string();
+            assert!(e.contains(m.key), "{}: {e}", m.key);
+        }
+    }
 }
 
 /// The scenario's defaults are the parameters' start values, and its checks their ranges.

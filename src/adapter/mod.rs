@@ -214,8 +214,8 @@ impl fmi2::Model for Drillstring {
             _ => match self.overrides[index(v.vr)] {
                 Some(x) => x,
                 None => {
-                    let mut sc = self.scenario()?;
-                    parameters::get(&mut sc, v.vr).unwrap_or(v.start)
+                    let sc = self.scenario()?;
+                    parameters::get(&sc, v.vr).unwrap_or(v.start)
                 }
             },
         })

@@ -47,14 +47,24 @@ def clean_run(md, unzipped):
 def test_centimetre_elements_are_refused_in_seconds_and_the_host_survives(md, unzipped, tmp_path):
     before = clean_run(md, unzipped)
     # The paper's well with 1 cm elements: 624 523 elements, about 20 GB.
-    big = scenario_file(tmp_path, ROOT / "resources" / "default_scenario.json",
-                        max_element_length=0.01, max_frequency=0.0)
+    big = scenario_file(
+        tmp_path,
+        ROOT / "resources" / "default_scenario.json",
+        max_element_length=0.01,
+        max_frequency=0.0,
+    )
     s = Slave(md, unzipped)
     text, took = refused(s, big)
     s.fmu.freeInstance()
     assert took < 5.0, f"refused after {took:.1f} s"
-    for words in ["mesh.max_element_length 0.01 m", "elements", "unknowns", "contact points",
-                  "an estimated 19.5 GB", "memory_budget = 4.0 GB"]:
+    for words in [
+        "mesh.max_element_length 0.01 m",
+        "elements",
+        "unknowns",
+        "contact points",
+        "an estimated 19.5 GB",
+        "memory_budget = 4.0 GB",
+    ]:
         assert words in text, f"{words!r} not in: {text}"
     # The same process then runs a fresh default instance exactly as before.
     assert clean_run(md, unzipped) == before
@@ -84,6 +94,11 @@ def test_the_start_logs_its_stages(md, unzipped):
     stages = [m for _, c, m in s.messages if c == "logEvents"]
     s.free()
     text = "\n".join(stages)
-    for words in ["size: ", "elements", "an estimated", "statics: load 1.0000 of 1 converged",
-                  "started"]:
+    for words in [
+        "size: ",
+        "elements",
+        "an estimated",
+        "statics: load 1.0000 of 1 converged",
+        "started",
+    ]:
         assert words in text, f"{words!r} not in:\n{text}"

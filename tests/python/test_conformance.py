@@ -1,9 +1,9 @@
 """Drillstring.fmu and TopDrive.fmu pass fmpy's validation and FMU Manipulation Toolbox's
 checks."""
 
+import pathlib
 import subprocess
 import sys
-import pathlib
 
 import pytest
 from fmpy.validation import validate_fmu

@@ -47,8 +47,11 @@ SSD = """<?xml version="1.0" encoding="UTF-8"?>
 def controller(tmp_path_factory):
     d = tmp_path_factory.mktemp("controller")
     pythonfmu = pathlib.Path(sys.executable).with_name("pythonfmu")
-    subprocess.run([str(pythonfmu), "build", "-f", str(HERE / "data" / "speed_controller.py"), "-d", str(d)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [str(pythonfmu), "build", "-f", str(HERE / "data" / "speed_controller.py"), "-d", str(d)],
+        check=True,
+        capture_output=True,
+    )
     return d / "SpeedController.fmu"
 
 
@@ -59,7 +62,11 @@ def run_fmpy_ssp(fmu_path, controller, tmp_path):
         z.write(fmu_path, "resources/Drillstring.fmu")
         z.write(controller, "resources/SpeedController.fmu")
     r = simulate_ssp(str(ssp), stop_time=STOP, step_size=STEP)
-    return r["drillstring.bit_angular_velocity"], r["drillstring.surface_torque"], r["controller.command"]
+    return (
+        r["drillstring.bit_angular_velocity"],
+        r["drillstring.surface_torque"],
+        r["controller.command"],
+    )
 
 
 def run_libcosim(fmu_path, controller):
@@ -72,7 +79,11 @@ def run_libcosim(fmu_path, controller):
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     def vr(path, name):
-        return next(v.valueReference for v in read_model_description(str(path)).modelVariables if v.name == name)
+        return next(
+            v.valueReference
+            for v in read_model_description(str(path)).modelVariables
+            if v.name == name
+        )
 
     ex = CosimExecution.from_step_size(step_size=int(STEP * 1e9))
     ds = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_path), instance_name="drillstring"))
@@ -93,8 +104,13 @@ def run_libcosim(fmu_path, controller):
         if k == 0:
             for slave, ref in inputs:
                 first.reset_variables(slave, CosimVariableType.REAL, [ref])
-        rows.append((obs.last_real_values(ds, [speed])[0], obs.last_real_values(ds, [torque])[0],
-                     obs.last_real_values(pi, [vr(controller, "command")])[0]))
+        rows.append(
+            (
+                obs.last_real_values(ds, [speed])[0],
+                obs.last_real_values(ds, [torque])[0],
+                obs.last_real_values(pi, [vr(controller, "command")])[0],
+            )
+        )
     return [np.array(c) for c in zip(*rows)]
 
 
@@ -102,7 +118,9 @@ def test_closed_loop_in_fmpy_ssp_and_libcosim_agree(fmu_path, controller, tmp_pa
     a_speed, a_torque, a_cmd = run_fmpy_ssp(fmu_path, controller, tmp_path)
     b_speed, b_torque, b_cmd = run_libcosim(fmu_path, controller)
     n = min(len(a_speed), len(b_speed))
-    a_speed, a_torque, a_cmd, b_speed, b_torque, b_cmd = (x[:n] for x in (a_speed, a_torque, a_cmd, b_speed, b_torque, b_cmd))
+    a_speed, a_torque, a_cmd, b_speed, b_torque, b_cmd = (
+        x[:n] for x in (a_speed, a_torque, a_cmd, b_speed, b_torque, b_cmd)
+    )
     for x in (a_speed, a_torque, b_speed, b_torque):
         assert np.all(np.isfinite(x))
     # The loop is closed: the command moves with the measured bit speed.
@@ -110,7 +128,11 @@ def test_closed_loop_in_fmpy_ssp_and_libcosim_agree(fmu_path, controller, tmp_pa
     # libcosim is given fmpy.ssp's first step (0 on every connected input); after the loop has
     # closed the runs agree within 1 %.
     late = slice(n // 5, n)
-    print("max |Δ bit speed| %.3e rad/s, max |Δ surface torque| %.3e N·m" % (
-        np.max(np.abs(a_speed[late] - b_speed[late])), np.max(np.abs(a_torque[late] - b_torque[late]))))
-    assert np.max(np.abs(a_speed[late] - b_speed[late])) < 0.01 * np.mean(np.abs(b_speed)), (a_speed[late][-5:], b_speed[late][-5:])
+    print(
+        f"max |Δ bit speed| {np.max(np.abs(a_speed[late] - b_speed[late])):.3e} rad/s, max |Δ surface torque| {np.max(np.abs(a_torque[late] - b_torque[late])):.3e} N·m"
+    )
+    assert np.max(np.abs(a_speed[late] - b_speed[late])) < 0.01 * np.mean(np.abs(b_speed)), (
+        a_speed[late][-5:],
+        b_speed[late][-5:],
+    )
     assert np.max(np.abs(a_torque[late] - b_torque[late])) < 0.01 * np.mean(np.abs(b_torque))

@@ -3,9 +3,9 @@ FMI type, their bad values refused with a message naming the variable, and the d
 law's delay buffer carried through a serialized state."""
 
 import pytest
+from test_errors import expect_error
 
 from conftest import Slave, run_steps
-from test_errors import expect_error
 
 
 @pytest.fixture
@@ -17,13 +17,19 @@ def slave(md, unzipped):
 
 def test_bad_drilling_parameters_are_refused_by_name(slave):
     f, vr = slave.fmu, slave.vr
-    expect_error(slave, lambda: f.setString([vr["bit_law"]], ["granite"]), "bit_law", "granite", "detournay")
-    expect_error(slave, lambda: f.setReal([vr["rock_specific_energy"]], [-1e6]), "rock_specific_energy")
+    expect_error(
+        slave, lambda: f.setString([vr["bit_law"]], ["granite"]), "bit_law", "granite", "detournay"
+    )
+    expect_error(
+        slave, lambda: f.setReal([vr["rock_specific_energy"]], [-1e6]), "rock_specific_energy"
+    )
     expect_error(slave, lambda: f.setReal([vr["contact_stress"]], [-1.0]), "contact_stress")
     expect_error(slave, lambda: f.setReal([vr["wear_length"]], [-1e-3]), "wear_length")
     expect_error(slave, lambda: f.setInteger([vr["blades"]], [0]), "blades", "0")
     expect_error(slave, lambda: f.setReal([vr["max_block_velocity"]], [0.0]), "max_block_velocity")
-    expect_error(slave, lambda: f.setReal([vr["max_block_velocity"]], [-0.01]), "max_block_velocity")
+    expect_error(
+        slave, lambda: f.setReal([vr["max_block_velocity"]], [-0.01]), "max_block_velocity"
+    )
     expect_error(slave, lambda: f.setInteger([vr["bit_law"]], [1]), "bit_law", "String")
     # The instance stays usable: good values are taken, read back and drilled with.
     f.setString([vr["bit_law"]], ["detournay"])

@@ -43,16 +43,29 @@ def test_two_instances_in_two_threads(md, unzipped):
     assert results["right"] == reference
 
 
-@pytest.mark.skipif(shutil.which("valgrind") is None or shutil.which("gcc") is None, reason="needs valgrind and gcc")
+@pytest.mark.skipif(
+    shutil.which("valgrind") is None or shutil.which("gcc") is None, reason="needs valgrind and gcc"
+)
 def test_no_leak_under_valgrind(md, unzipped, tmp_path):
     host = tmp_path / "host"
     subprocess.run(["gcc", "-O1", "-o", str(host), str(HERE / "host.c"), "-ldl"], check=True)
     so = pathlib.Path(unzipped) / "binaries" / "linux64" / "Drillstring.so"
     uri = (pathlib.Path(unzipped) / "resources").as_uri()
     r = subprocess.run(
-        ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9",
-         str(host), str(so), uri, str(SHORT), md.guid],
-        capture_output=True, text=True, timeout=900,
+        [
+            "valgrind",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--error-exitcode=9",
+            str(host),
+            str(so),
+            uri,
+            str(SHORT),
+            md.guid,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
     )
     log = r.stdout + r.stderr
     assert r.returncode == 0, log[-4000:]

@@ -7,10 +7,9 @@ import json
 import math
 
 import pytest
-from fmpy.fmi1 import FMICallException
+from test_errors import expect_error
 
 from conftest import OUTPUTS, SHORT, Slave, run_steps
-from test_errors import expect_error
 
 
 def ranged(md):
@@ -98,7 +97,9 @@ def test_writing_every_start_value_changes_nothing(md, unzipped):
         ("mud", "density", "mud_density", 1200.0),
     ],
 )
-def test_a_scenario_cannot_set_a_model_constant(md, unzipped, tmp_path, block, key, parameter, value):
+def test_a_scenario_cannot_set_a_model_constant(
+    md, unzipped, tmp_path, block, key, parameter, value
+):
     sc = json.loads(SHORT.read_text())
     sc.setdefault(block, {})[key] = value
     path = tmp_path / "constants.json"

@@ -3,8 +3,8 @@
 import json
 import pathlib
 
-import numpy as np
 import fmpy
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RPM = np.pi / 30.0
@@ -17,8 +17,13 @@ def test_default_scenario_with_speed_ramp_and_wob_step(fmu_path):
         list(zip(t, [60 * RPM, 66 * RPM, 66 * RPM, 66 * RPM], [100e3, 100e3, 110e3, 110e3])),
         dtype=[("time", float), ("top_drive_speed", float), ("wob_setpoint", float)],
     )
-    r = fmpy.simulate_fmu(fmu_path, stop_time=3.0, output_interval=0.01, input=table,
-                          start_values={"block_velocity": 0.0035})
+    r = fmpy.simulate_fmu(
+        fmu_path,
+        stop_time=3.0,
+        output_interval=0.01,
+        input=table,
+        start_values={"block_velocity": 0.0035},
+    )
     names = [n for n in r.dtype.names if n != "time"]
     for n in names:
         assert np.all(np.isfinite(r[n])), n

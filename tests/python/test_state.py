@@ -61,8 +61,12 @@ def test_sensor_outputs_and_contact_profile(md, unzipped, tmp_path):
         s.fmu.doStep(t, 0.005)
         t += 0.005
         axial, spin, bit_axial, bit_spin, fc = s.get(
-            "sensor4_axial_velocity", "sensor4_angular_velocity", "bit_axial_velocity",
-            "bit_angular_velocity", "max_contact_force")
+            "sensor4_axial_velocity",
+            "sensor4_angular_velocity",
+            "bit_axial_velocity",
+            "bit_angular_velocity",
+            "max_contact_force",
+        )
         assert abs(axial - bit_axial) < 1e-9 and abs(spin - bit_spin) < 1e-9
         peak = max(peak, fc)
     lateral = s.get("sensor1_lateral_velocity_n1", "sensor1_lateral_velocity_n2")

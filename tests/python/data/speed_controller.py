@@ -16,9 +16,15 @@ class SpeedController(Fmi2Slave):
         self.bit_speed = 0.0
         self.command = self.setpoint
         self.integral = 0.0
-        self.register_variable(Real("setpoint", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed))
-        self.register_variable(Real("kp", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed))
-        self.register_variable(Real("ki", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed))
+        self.register_variable(
+            Real("setpoint", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
+        )
+        self.register_variable(
+            Real("kp", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
+        )
+        self.register_variable(
+            Real("ki", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
+        )
         self.register_variable(Real("bit_speed", causality=Fmi2Causality.input))
         self.register_variable(Real("command", causality=Fmi2Causality.output))
 

@@ -5,17 +5,13 @@ the drive started at the string's steady torque), 20 s, and the bit speed's mean
 the project's own master loop (rig.run_reference, given the operating point and no file).
 `pytest -s` prints the means."""
 
-import pathlib
-import sys
-
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "python"))
-import rig  # noqa: E402
+from drillstring import rig
+from drillstring.signal import rad_s
 
 STOP, STEP = 20.0, 0.01
-SPEED = rig.rpm(30)
+SPEED = rad_s(30)
 
 ENGINES = {
     "fmpy.ssp": lambda: rig.run_fmpy(STOP, STEP),
@@ -52,8 +48,10 @@ def test_the_engine_runs_the_operating_point(reference, engine):
     r = ENGINES[engine]()
     assert len(r["time"]) == len(reference["time"]) == round(STOP / STEP)
     mean, ref = r["bit_angular_velocity"].mean(), reference["bit_angular_velocity"].mean()
-    print(f"\n{engine}: bit speed mean {mean:.6f} rad/s, the reference loop's {ref:.6f} "
-          f"({mean / ref - 1:+.1e})")
+    print(
+        f"\n{engine}: bit speed mean {mean:.6f} rad/s, the reference loop's {ref:.6f} "
+        f"({mean / ref - 1:+.1e})"
+    )
     # The drive held 30 rpm, not the FMUs' default 60 (what an unapplied binding leaves).
     assert r["top_drive_speed"].mean() == pytest.approx(SPEED, rel=0.02)
     # Within 0.5 % of the reference, so that any two engines agree within 1 %.

@@ -4,13 +4,12 @@ concurrency.
 - Every kind of damaged state stream is refused by fmi2DeSerializeFMUstate with fmi2Error and a
   message naming what did not match, and the instance stays usable.
 - 1000 instantiate -> initialize -> step -> free cycles with resident memory flat.
-- A long run in one instance (40 s simulated here; `python/soak.py --hours 1` for the hour) with
+- A long run in one instance (40 s simulated here; `drillstring soak` for the hour) with
   memory flat and no NaN.
 - 8 instances in 8 threads, each bit-identical to a serial run.
 - fmi2Reset after a Discard and after an Error, then a run bit-identical to a fresh instance.
 """
 
-import importlib.util
 import json
 import math
 import struct
@@ -22,11 +21,8 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2LastSuccessfulTime
 
-from conftest import OUTPUTS, ROOT, SHORT, Slave, run_steps
-
-_spec = importlib.util.spec_from_file_location("soak", ROOT / "python" / "soak.py")
-soak = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(soak)
+from conftest import OUTPUTS, SHORT, Slave, run_steps
+from drillstring import soak
 
 DISCARD, ERROR = 2, 3
 OTHER_GUID = "{00000000-0000-0000-0000-000000000000}"
@@ -96,7 +92,7 @@ def test_header_names_format_guid_length_and_crc(saved, md):
     head = header_len(md.guid)
     assert blob[:8] == b"DSFMUST\0"
     assert struct.unpack_from("<II", blob, 8) == (4, len(md.guid))
-    assert blob[16:16 + len(md.guid)].decode() == md.guid
+    assert blob[16 : 16 + len(md.guid)].decode() == md.guid
     length, crc = struct.unpack_from("<QI", blob, head - 12)
     payload = blob[head:]
     assert length == len(payload)
@@ -110,9 +106,24 @@ def test_truncated_and_doubled_streams_are_refused(saved, target, md):
     head = header_len(md.guid)
     for n in [0, 4, 7]:
         refuse(target, blob[:n], "not a serialized Drillstring state")
-    for n in [8, 11, 12, 15, 16, 40, head - 12, head - 1, head, head + 1, len(blob) // 2, len(blob) - 1]:
+    for n in [
+        8,
+        11,
+        12,
+        15,
+        16,
+        40,
+        head - 12,
+        head - 1,
+        head,
+        head + 1,
+        len(blob) // 2,
+        len(blob) - 1,
+    ]:
         refuse(target, blob[:n], "size mismatch")
-    msg = refuse(target, blob + blob, "size mismatch", f"declares a payload of {len(blob) - head} bytes")
+    msg = refuse(
+        target, blob + blob, "size mismatch", f"declares a payload of {len(blob) - head} bytes"
+    )
     assert f"{2 * len(blob) - head} bytes follow" in msg
     still_usable(target, blob, after)
 
@@ -140,10 +151,18 @@ def test_every_tenth_of_the_stream_changed_is_refused(saved, target, md):
     json.loads(bad[head:])
     refuse(target, bad, "checksum mismatch")
     # Each header field.
-    for at, words in [(0, ["not a serialized"]), (3, ["not a serialized"]), (8, ["format version mismatch"]),
-                      (12, ["GUID mismatch"]), (20, ["GUID mismatch"]), (head - 12, ["size mismatch"]),
-                      (head - 5, ["size mismatch"]), (head - 4, ["checksum mismatch"]),
-                      (head - 1, ["checksum mismatch"]), (len(blob) - 1, ["checksum mismatch"])]:
+    for at, words in [
+        (0, ["not a serialized"]),
+        (3, ["not a serialized"]),
+        (8, ["format version mismatch"]),
+        (12, ["GUID mismatch"]),
+        (20, ["GUID mismatch"]),
+        (head - 12, ["size mismatch"]),
+        (head - 5, ["size mismatch"]),
+        (head - 4, ["checksum mismatch"]),
+        (head - 1, ["checksum mismatch"]),
+        (len(blob) - 1, ["checksum mismatch"]),
+    ]:
         bad = bytearray(blob)
         bad[at] ^= 0x01
         refuse(target, bad, *words)
@@ -154,14 +173,14 @@ def test_other_fmu_and_older_format_are_refused(saved, target, md):
     blob, after = saved
     head = header_len(md.guid)
     other = bytearray(blob)
-    other[16:16 + len(md.guid)] = OTHER_GUID.encode()
+    other[16 : 16 + len(md.guid)] = OTHER_GUID.encode()
     refuse(target, other, "GUID mismatch", OTHER_GUID, md.guid)
     # A version 2 stream: magic, version 2, the JSON.
     v2 = b"DSFMUST\0" + struct.pack("<I", 2) + blob[head:]
     refuse(target, v2, "format version mismatch", "version 2", "reads version 4")
     # A well-formed envelope (right length and CRC) around something that is not a state.
     payload = b'{"phase":"Instantiated"}'
-    forged = blob[:head - 12] + struct.pack("<QI", len(payload), zlib.crc32(payload)) + payload
+    forged = blob[: head - 12] + struct.pack("<QI", len(payload), zlib.crc32(payload)) + payload
     refuse(target, forged, "does not parse as a state")
     refuse(target, b"NOTSTATE" + blob[8:], "not a serialized Drillstring state")
     still_usable(target, blob, after)
@@ -184,7 +203,9 @@ def test_thousand_cycles_with_memory_flat(md, unzipped, capsys):
     r = soak.cycles(md, unzipped, 1000, warmup=100, sample=100, steps=1, step=0.001)
     rss, heap = memory_growth(r["rss"])
     with capsys.disabled():
-        print(f"\n1000 cycles in {r['wall']:.1f} s; after the warm-up VmRSS +{rss} kB, C heap +{heap} kB")
+        print(
+            f"\n1000 cycles in {r['wall']:.1f} s; after the warm-up VmRSS +{rss} kB, C heap +{heap} kB"
+        )
     assert len(r["rows"]) == 1, "every cycle gives the same outputs"
     assert all(math.isfinite(x) for x in next(iter(r["rows"])))
     assert len(r["rss"]) == 10
@@ -195,11 +216,15 @@ def test_thousand_cycles_with_memory_flat(md, unzipped, capsys):
 def test_long_run_with_memory_flat_and_no_nan(md, unzipped, capsys):
     """40 s simulated at 10 ms steps, the top drive switched between 90 and 120 rpm every 10 s
     (the string stick-slips); memory sampled every 5 s after the first 10 s. (The hour:
-    python/soak.py --hours 1.)"""
-    r = soak.long_run(md, unzipped, 40.0, step=0.01, period=10.0, warmup=10.0, sample=5.0, rpm=(90.0, 120.0))
+    drillstring soak.)"""
+    r = soak.long_run(
+        md, unzipped, 40.0, step=0.01, period=10.0, warmup=10.0, sample=5.0, rpm=(90.0, 120.0)
+    )
     rss, heap = memory_growth(r["rss"])
     with capsys.disabled():
-        print(f"\n40 s simulated in {r['wall']:.1f} s; after 10 s VmRSS +{rss} kB, C heap +{heap} kB")
+        print(
+            f"\n40 s simulated in {r['wall']:.1f} s; after 10 s VmRSS +{rss} kB, C heap +{heap} kB"
+        )
     assert r["steps"] == 4000
     assert r["nonfinite"] == 0
     assert len(r["rss"]) == 7
@@ -243,7 +268,9 @@ def test_eight_instances_in_eight_threads(md, unzipped):
     for t in threads:
         t.join(timeout=300)
     assert not errors, errors
-    assert max(a for a, _ in span.values()) < min(b for _, b in span.values()), "the runs overlapped"
+    assert max(a for a, _ in span.values()) < min(b for _, b in span.values()), (
+        "the runs overlapped"
+    )
     for i in range(8):
         assert results[i] == serial[i], f"thread {i} differs from its serial run"
 
@@ -304,6 +331,8 @@ def test_reset_after_error_runs_as_fresh(md, unzipped, fresh):
     assert f"status {ERROR}" in str(e.value)
     with pytest.raises(FMICallException):
         s.fmu.setReal([s.vr["top_drive_speed"]], [float("nan")])
-    assert any(st == ERROR and "does not match the FMU time" in m for st, _, m in s.messages), s.messages
+    assert any(st == ERROR and "does not match the FMU time" in m for st, _, m in s.messages), (
+        s.messages
+    )
     assert run_after_reset(s) == fresh
     s.free()

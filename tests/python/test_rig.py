@@ -1,26 +1,27 @@
 """The rig: TopDrive.fmu's defaults derived from the paper's string, the rig in fmpy.ssp
 (rig/rig.ssp) and in libcosimpy (rig/OspSystemStructure.xml) agreeing, and the shortened
-stick-slip comparison of the controllers (the 60 s table is python/rig.py's)."""
+stick-slip comparison of the controllers (the 60 s table is `drillstring rig`'s)."""
 
 import json
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 from fmpy import read_model_description
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "python"))
-import rig  # noqa: E402
+from conftest import ROOT
+from drillstring import rig
+from drillstring.signal import rad_s, stick_slip_index
 
 SCENARIO = json.loads((ROOT / "resources" / "default_scenario.json").read_text())
 
 
 def starts(path):
-    return {v.name: float(v.start) for v in read_model_description(path).modelVariables
-            if v.start is not None and v.type == "Real"}
+    return {
+        v.name: float(v.start)
+        for v in read_model_description(path).modelVariables
+        if v.start is not None and v.type == "Real"
+    }
 
 
 def shear_modulus():
@@ -40,8 +41,10 @@ def lowest_torsional_frequency():
             gj = g * math.pi * (s["od"] ** 4 - s["id"] ** 4) / 32
             k = w / math.sqrt(gj / s["inertia_per_length"])
             kl = k * s["length"]
-            theta, torque = (theta * math.cos(kl) + torque / (gj * k) * math.sin(kl),
-                             -theta * gj * k * math.sin(kl) + torque * math.cos(kl))
+            theta, torque = (
+                theta * math.cos(kl) + torque / (gj * k) * math.sin(kl),
+                -theta * gj * k * math.sin(kl) + torque * math.cos(kl),
+            )
         return torque
 
     w = np.linspace(0.01, 1.5, 1500)
@@ -68,13 +71,13 @@ def test_topdrive_defaults_are_the_papers_string(topdrive_path):
 
 @pytest.fixture(scope="module")
 def torque0(fmu_path):
-    return rig.steady_surface_torque(rig.rpm(30))
+    return rig.steady_surface_torque(rad_s(30))
 
 
 @pytest.mark.parametrize("controller", ["stiff_pi", "ztorque"])
 def test_fmpy_ssp_and_libcosim_agree(fmu_path, topdrive_path, torque0, controller):
     assert rig.SSP.exists(), "build it first: cargo run --release -p fmu"
-    speed, stop, step = rig.rpm(30), 3.0, 0.01
+    speed, stop, step = rad_s(30), 3.0, 0.01
     a = rig.run_fmpy(stop, step, rig.point(controller, speed, torque0))
     b = rig.run_libcosim(stop, step, rig.point(controller, speed, torque0))
     assert len(a["time"]) == len(b["time"]) == 300
@@ -90,14 +93,19 @@ def test_fmpy_ssp_and_libcosim_agree(fmu_path, topdrive_path, torque0, controlle
 
 def test_ztorque_at_least_halves_the_stick_slip_of_the_stiff_pi(torque0):
     """The shortened version of docs/rig.md's table: 30 rpm, 100 kN, 25 s, the SSI over the
-    last 10 s, of the bit speed and of its running 1 s mean (the two agree on the converged
-    mesh: no high-frequency vibration is left at the bit, docs/convergence.md)."""
+    last 10 s, the FMU's own (ssi_window = 10 s) and that of the bit speed's running 1 s mean
+    (the two agree on the converged mesh: no high-frequency vibration is left at the bit,
+    docs/convergence.md). The FMU's SSI is also checked against the recorded bit speed's."""
     raw, mean = {}, {}
     for c in ("stiff_pi", "ztorque"):
-        r = rig.run(c, 30.0, 25.0, 0.01, "libcosim", torque0)
+        r = rig.run(c, 30.0, 25.0, 0.01, "libcosim", torque0, window=10.0)
         t, w = r["time"], r["bit_angular_velocity"]
-        raw[c] = rig.stick_slip_index(t, w, 10.0)
-        mean[c] = rig.stick_slip_index(*rig.running_mean(t, w), 10.0)
+        raw[c], mean[c] = rig.ssi(r, 10.0)
+        # The FMU's index (over every internal step) is the recorded bit speed's (every 0.01 s):
+        # 1.031 and 1.028 for stiff_pi, 0.0378 and 0.0378 for ztorque when this was written.
+        assert raw[c] == pytest.approx(stick_slip_index(t, w, 10.0), rel=0.02), c
+        # The FMU's index (every internal step) against the communication points' (0.01 s).
+        assert raw[c] == pytest.approx(stick_slip_index(t, w, 10.0), rel=0.05)
     print("SSI", raw, "of the 1 s mean", mean)
     assert raw["stiff_pi"] > 0.5 and mean["stiff_pi"] > 0.5, (raw, mean)
     assert mean["ztorque"] < 0.5 * mean["stiff_pi"], mean

@@ -1,18 +1,17 @@
-"""python/sweep.py: a Dask sweep equals serial fmpy runs bit for bit, failed points are recorded
-without stopping the sweep, a reset instance equals a fresh one, the CSV and the map agree."""
+"""drillstring sweep and the study engine: a Dask sweep equals serial fmpy runs bit for bit,
+failed points are recorded without stopping the sweep, a reset instance equals a fresh one, the
+CSV and the map agree, a repeated sweep comes from the cache, an interrupted one keeps what
+finished."""
 
 import csv
-import subprocess
-import sys
 
 import fmpy
 import numpy as np
 import pytest
 
-from conftest import ROOT, SHORT
-
-sys.path.insert(0, str(ROOT / "python"))
-import sweep  # noqa: E402
+from conftest import SHORT
+from drillstring import study, sweep
+from drillstring.fmu import Instance
 
 H = 1.5  # s: the short string at these points runs ~0.2-0.6 wall s per simulated s
 AXES = [("wob_setpoint", [80e3, 120e3]), ("top_drive_speed", [6.0, 9.0])]
@@ -21,8 +20,13 @@ AXES = [("wob_setpoint", [80e3, 120e3]), ("top_drive_speed", [6.0, 9.0])]
 def reference(fmu_path, values, horizon):
     """The result columns from fmpy.simulate_fmu (a fresh instance, fmpy's own loop and
     recorder at 0.01 s): the SSI at the horizon, means and maximum over t > horizon/2."""
-    r = fmpy.simulate_fmu(fmu_path, stop_time=horizon, output_interval=0.01,
-                          start_values=values, output=sweep.RECORDED)
+    r = fmpy.simulate_fmu(
+        fmu_path,
+        stop_time=horizon,
+        output_interval=0.01,
+        start_values=values,
+        output=sweep.RECORDED,
+    )
     assert r["time"][-1] == pytest.approx(horizon)
     last = r[r["time"] > horizon / 2 + 1e-9]
     assert len(last) == round(horizon / 0.02)
@@ -43,21 +47,29 @@ def read_csv(path):
 @pytest.fixture(scope="module")
 def result(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep")
-    rows, maps = sweep.sweep(fmu_path, AXES, {"config_file": str(SHORT)}, H, out, workers=2,
-                             progress=False)
+    rows, maps = sweep.sweep(
+        fmu_path, AXES, {"config_file": str(SHORT)}, H, out, workers=2, progress=False
+    )
     return out, rows, maps
 
 
 def test_two_by_two_on_two_workers_equals_serial_fmpy_runs(result, fmu_path):
     out, rows, _ = result
     assert [(r["wob_setpoint"], r["top_drive_speed"]) for r in rows] == [
-        (80e3, 6.0), (80e3, 9.0), (120e3, 6.0), (120e3, 9.0)]
+        (80e3, 6.0),
+        (80e3, 9.0),
+        (120e3, 6.0),
+        (120e3, 9.0),
+    ]
     csv_rows = read_csv(out / "sweep.csv")
     ssi = set()
     for row, c in zip(rows, csv_rows):
         assert row["error"] == "" and c["error"] == ""
-        point = {"config_file": str(SHORT), "wob_setpoint": row["wob_setpoint"],
-                 "top_drive_speed": row["top_drive_speed"]}
+        point = {
+            "config_file": str(SHORT),
+            "wob_setpoint": row["wob_setpoint"],
+            "top_drive_speed": row["top_drive_speed"],
+        }
         ref = reference(fmu_path, point, H)
         for k in sweep.RESULTS:
             assert row[k] == ref[k], (point, k, row[k], ref[k])  # bit for bit
@@ -71,8 +83,16 @@ def test_csv_columns_and_the_map_show_the_csv(result):
     out, rows, maps = result
     with open(out / "sweep.csv", newline="") as f:
         header = next(csv.reader(f))
-    assert header == ["wob_setpoint", "top_drive_speed", "stick_slip_index", "mean_rop",
-                      "mean_surface_torque", "mean_weight_on_bit", "max_contact_force", "error"]
+    assert header == [
+        "wob_setpoint",
+        "top_drive_speed",
+        "stick_slip_index",
+        "mean_rop",
+        "mean_surface_torque",
+        "mean_weight_on_bit",
+        "max_contact_force",
+        "error",
+    ]
     png = (out / "ssi_map.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
     [(title, rpm, kn, z)] = maps
@@ -88,33 +108,92 @@ def test_csv_columns_and_the_map_show_the_csv(result):
     assert sorted(done, key=key) == sorted(read_csv(out / "sweep.csv"), key=key)
 
 
+def test_a_repeated_sweep_comes_from_the_cache(result, fmu_path):
+    """The same sweep into the same directory again: every point from DIR/runs, no cluster
+    (the scheduler's address is one nothing listens on), the same rows."""
+    out, rows, _ = result
+    again, _ = sweep.sweep(
+        fmu_path,
+        AXES,
+        {"config_file": str(SHORT)},
+        H,
+        out,
+        scheduler="tcp://127.0.0.1:9",
+        progress=False,
+    )
+    assert again == rows
+
+
 def test_failed_point_is_recorded_and_the_others_complete(fmu_path, tmp_path):
-    """Through the command line: a negative friction coefficient is refused by the FMU
-    (fmi2Error); its row says why, the points before and after it match fmpy."""
-    cmd = [sys.executable, str(ROOT / "python" / "sweep.py"), "--fmu", fmu_path,
-           "--axis", "friction_coefficient=0.15,-0.1,0.25", "--start", f"config_file={SHORT}",
-           "--start", "bit_law=formation", "--start", "autodriller=true", "--horizon", "1",
-           "--out", str(tmp_path), "--workers", "1"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    assert p.returncode == 0, p.stderr
-    assert "3 points, 1 failed;" in p.stdout
+    """A negative friction coefficient (which the command line refuses before it starts) given
+    to the engine: the FMU refuses it (fmi2Error), its row says why, the points before and
+    after it match fmpy."""
+    axes = [("friction_coefficient", [0.15, -0.1, 0.25])]
+    start = {"config_file": str(SHORT), "bit_law": "formation", "autodriller": True}
+    rows, _ = sweep.sweep(fmu_path, axes, start, 1.0, tmp_path, workers=1, progress=False)
+    assert [r["error"] != "" for r in rows] == [False, True, False]
     rows = read_csv(tmp_path / "sweep.csv")
     assert [r["friction_coefficient"] for r in rows] == ["0.15", "-0.1", "0.25"]
     assert "friction_coefficient = -0.1 is outside" in rows[1]["error"]
     assert rows[1]["stick_slip_index"] == "nan"
     for r in (rows[0], rows[2]):
         assert r["error"] == ""
-        ref = reference(fmu_path, {"config_file": str(SHORT), "bit_law": "formation",
-                                   "friction_coefficient": float(r["friction_coefficient"])}, 1.0)
+        ref = reference(
+            fmu_path,
+            {
+                "config_file": str(SHORT),
+                "bit_law": "formation",
+                "friction_coefficient": float(r["friction_coefficient"]),
+            },
+            1.0,
+        )
         for k in sweep.RESULTS:
             assert float(r[k]) == ref[k], k
     assert rows[0]["mean_surface_torque"] != rows[2]["mean_surface_torque"]
     assert (tmp_path / "sweep_friction_coefficient.png").stat().st_size > 10_000
 
 
+def test_an_interrupted_study_keeps_what_finished(fmu_path, tmp_path):
+    """Ctrl-C (KeyboardInterrupt) after the first of two runs: the first is on disk, and the
+    next run_all computes only the second."""
+    runs = [
+        study.Run(
+            f"r{k}", {"config_file": str(SHORT), "wob_setpoint": w}, 0.5, 0.01, ("weight_on_bit",)
+        )
+        for k, w in enumerate([80e3, 120e3])
+    ]
+
+    def interrupt(run, result):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        study.run_all(fmu_path, runs, tmp_path, workers=1, progress=False, done=interrupt)
+    kept = [r.key for r in runs if study.load(tmp_path, r.key) is not None]
+    assert len(kept) == 1
+    computed = []
+    results = study.run_all(
+        fmu_path,
+        runs,
+        tmp_path,
+        workers=1,
+        progress=False,
+        done=lambda run, result: computed.append((run.key, "cpu" in result)),
+    )
+    assert sorted(results) == ["r0", "r1"] and all(not r["error"] for r in results.values())
+    # The kept run came from the cache first (its meta has a signature), then the other one.
+    assert computed[0][0] == kept[0] and "signature" in results[kept[0]]
+    assert "signature" not in results[computed[1][0]]
+
+
+def run_one(inst, values, horizon):
+    run = study.Run("one", values, horizon, sweep.DT, tuple(sweep.RECORDED))
+    result = study.simulate(inst, run)
+    return sweep.row_of(result, horizon), result
+
+
 def test_bad_string_value_gives_an_error_row(md, unzipped):
-    inst = sweep.Instance(unzipped, md)
-    row = sweep.run_point(inst, {"config_file": str(SHORT), "bit_law": "granite"}, 0.5)
+    inst = Instance(md, unzipped)
+    row, _ = run_one(inst, {"config_file": str(SHORT), "bit_law": "granite"}, 0.5)
     inst.close()
     assert "bit_law 'granite' is not one of" in row["error"]
     assert all(np.isnan(row[k]) for k in sweep.RESULTS)
@@ -123,19 +202,23 @@ def test_bad_string_value_gives_an_error_row(md, unzipped):
 def test_reset_reuse_equals_a_fresh_instance(md, unzipped):
     """A run with other parameters and inputs, fmi2Reset, then point B: the whole recorded
     history of B equals B on a fresh instance bit for bit (reset forgets the overrides)."""
-    a = {"config_file": str(SHORT), "friction_coefficient": 0.35, "wob_setpoint": 80e3,
-         "top_drive_speed": 9.0}
+    a = {
+        "config_file": str(SHORT),
+        "friction_coefficient": 0.35,
+        "wob_setpoint": 80e3,
+        "top_drive_speed": 9.0,
+    }
     b = {"config_file": str(SHORT), "wob_setpoint": 120e3}
-    reused = sweep.Instance(unzipped, md)
-    ra = sweep.run_point(reused, a, 1.0)
-    first = reused.last.copy()
-    rb = sweep.run_point(reused, b, 1.0)
-    fresh = sweep.Instance(unzipped, md, name="fresh")
-    rf = sweep.run_point(fresh, b, 1.0)
+    reused = Instance(md, unzipped, name="reused")
+    ra, first = run_one(reused, a, 1.0)
+    rb, history = run_one(reused, b, 1.0)
+    fresh = Instance(md, unzipped, name="fresh")
+    rf, fresh_history = run_one(fresh, b, 1.0)
     assert ra["error"] == rb["error"] == rf["error"] == ""
-    assert reused.last.shape == (100, len(sweep.RECORDED))
-    np.testing.assert_array_equal(reused.last, fresh.last)
+    assert history["time"].shape == (101,)
+    for k in sweep.RECORDED:
+        np.testing.assert_array_equal(history[k], fresh_history[k])
     assert rb == rf
-    assert not np.array_equal(first, fresh.last)
+    assert not np.array_equal(first["stick_slip_index"], fresh_history["stick_slip_index"])
     reused.close()
     fresh.close()

@@ -1,86 +1,73 @@
-"""The rig: TopDrive.fmu turning Drillstring.fmu, one run per top-drive controller, through
-libcosim (rig/OspSystemStructure.xml, the default), fmpy.ssp or Ecos (both rig/rig.ssp). Prints
-the stick-slip table and plots bit speed, surface torque and the stick-slip index per controller.
-
-    .venv/bin/python python/rig.py [--rpm 30] [--stop 60] [--master libcosim|fmpy|ecos]
-        [--out out/rig]
+"""The rig (`drillstring rig`): TopDrive.fmu turning Drillstring.fmu, one run per top-drive
+controller, through libcosim (rig/OspSystemStructure.xml, the default), fmpy.ssp or Ecos (both
+rig/rig.ssp). Prints the stick-slip table and plots bit speed, surface torque and the stick-slip
+index per controller.
 
 Build the FMUs and rig.ssp first: cargo run --release -p fmu.
 
-The stick-slip index (SSI) is (ω_max − ω_min)/(2 ω_mean) of the bit speed over the last
-`--window` seconds (20 s, the Drillstring FMU's own definition), from the samples at every
-communication point. The table also gives it for the bit speed's running 1 s mean, which
-leaves out the string's ~50 Hz torsional vibration at the bit (docs/rig.md) and keeps the
-stick-slip (periods of 10 s and more).
+The stick-slip index (SSI) is the Drillstring FMU's own output at the end of the run, over its
+last ssi_window (set to --window, 20 s by default). The table also gives the SSI of the bit
+speed's running 1 s mean, which leaves out any torsional vibration at the bit faster than 1 Hz
+(docs/rig.md) and keeps the stick-slip (periods of 10 s and more).
 """
 
-import argparse
 import pathlib
-import shutil
 import time
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from tqdm import tqdm
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+from .fmu import Model
+from .signal import KN, RPM, rad_s, running_mean, stick_slip_index
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 DRILLSTRING = ROOT / "Drillstring.fmu"
 TOPDRIVE = ROOT / "TopDrive.fmu"
 SSP = ROOT / "rig" / "rig.ssp"
 OSP = ROOT / "rig" / "OspSystemStructure.xml"
 CONTROLLERS = ["stiff_pi", "soft_torque", "ztorque"]
 # The recorded signals and the FMU each comes from.
-SIGNALS = {"bit_angular_velocity": "Drillstring", "surface_torque": "Drillstring",
-           "stick_slip_index": "Drillstring", "top_drive_speed": "TopDrive", "motor_torque": "TopDrive"}
+SIGNALS = {
+    "bit_angular_velocity": "Drillstring",
+    "surface_torque": "Drillstring",
+    "stick_slip_index": "Drillstring",
+    "top_drive_speed": "TopDrive",
+    "motor_torque": "TopDrive",
+}
 # The rig's connections, (component, output, component, input), for run_reference.
-CONNECTIONS = [("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
-               ("Drillstring", "surface_torque", "TopDrive", "surface_torque")]
-
-
-def rpm(x):
-    return x * np.pi / 30.0
-
-
-def vrs(fmu):
-    return {v.name: v.valueReference for v in read_model_description(str(fmu)).modelVariables}
+CONNECTIONS = [
+    ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
+    ("Drillstring", "surface_torque", "TopDrive", "surface_torque"),
+]
 
 
 def steady_surface_torque(speed, fmu=DRILLSTRING):
     """The string's surface torque in its steady start at top-drive speed `speed` (rad/s): what
     the top drive carries at t = 0, so that the rig starts in steady drilling."""
-    md = read_model_description(str(fmu))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="steady")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    v = vrs(fmu)
-    slave.setReal([v["top_drive_speed"]], [speed])
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    torque = slave.getReal([v["surface_torque"]])[0]
-    slave.terminate()
-    slave.freeInstance()
-    return torque
+    model = Model(fmu)
+    inst = model.instance("steady")
+    try:
+        inst.start({"top_drive_speed": speed})
+        return inst.get("surface_torque")[0]
+    finally:
+        inst.free()
+        model.close()
 
 
-def stick_slip_index(t, w, window=20.0):
-    """(max − min)/(2 mean) of the bit speed w over the last `window` seconds of t."""
-    m = t >= t[-1] - window + 1e-9
-    return (w[m].max() - w[m].min()) / (2.0 * w[m].mean())
-
-
-def running_mean(t, w, width=1.0):
-    """The mean of w over the `width` seconds up to each sample (from the first full width on):
-    (t, mean)."""
-    n = int(round(width / (t[1] - t[0])))
-    c = np.concatenate([[0.0], np.cumsum(w)])
-    return t[n - 1:], (c[n:] - c[:-n]) / n
+def steps(stop, step, label):
+    """The step indices of a run, with a progress bar when `label` is given."""
+    n = round(stop / step)
+    return tqdm(range(n), desc=label, unit="step", leave=False) if label else range(n)
 
 
 def point(controller, speed, torque0):
     """An operating point as the runners take it: {"Component.variable": value}."""
-    return {"TopDrive.controller": controller, "TopDrive.speed_setpoint": speed,
-            "TopDrive.surface_torque": torque0, "Drillstring.top_drive_speed": speed}
+    return {
+        "TopDrive.controller": controller,
+        "TopDrive.speed_setpoint": speed,
+        "TopDrive.surface_torque": torque0,
+        "Drillstring.top_drive_speed": speed,
+    }
 
 
 def operating_point(ssp=SSP):
@@ -92,8 +79,12 @@ def operating_point(ssp=SSP):
     for c in read_ssd(str(ssp)).system.elements:
         for s in (s for b in c.parameterBindings for s in b.parameterValues):
             names.add(s.name)
-            values.update({f"{c.name}.{p.name}": float(p.value) if p.type == "Real" else p.value
-                           for p in s.parameters})
+            values.update(
+                {
+                    f"{c.name}.{p.name}": float(p.value) if p.type == "Real" else p.value
+                    for p in s.parameters
+                }
+            )
     (name,) = names
     return name, values
 
@@ -105,7 +96,7 @@ def table(rows, step):
     return out
 
 
-def run_fmpy(stop, step, values=None, ssp=SSP):
+def run_fmpy(stop, step, values=None, ssp=SSP, label=None):
     """One rig run in fmpy.ssp from rig.ssp: its operating point, any of it replaced by `values`
     (as point() gives them)."""
     from fmpy.ssp import simulation as sim
@@ -115,7 +106,9 @@ def run_fmpy(stop, step, values=None, ssp=SSP):
     # of a Component's bindings; the set is built from those.
     name, bound = operating_point(ssp)
     values = {**bound, **(values or {})}
-    params = ParameterSet(name=name, parameters=[Parameter(name=k, value=v) for k, v in values.items()])
+    params = ParameterSet(
+        name=name, parameters=[Parameter(name=k, value=v) for k, v in values.items()]
+    )
     # It sets Real, Integer and Boolean parameters only; the controller is a String.
     set_value, instantiate = sim.set_value, sim.instantiate_fmu
 
@@ -143,11 +136,11 @@ def run_fmpy(stop, step, values=None, ssp=SSP):
         sim.set_value, sim.instantiate_fmu = set_value, instantiate
     # fmpy.ssp's row at time t holds the outputs after the step from t; its loop, on a summed
     # time, may take one step more than stop/step.
-    r = r[:round(stop / step)]
+    r = r[: round(stop / step)]
     return table(np.array([r[f"{fmu}.{name}"] for name, fmu in SIGNALS.items()]).T, step)
 
 
-def run_libcosim(stop, step, values=None, config=OSP):
+def run_libcosim(stop, step, values=None, config=OSP, label=None):
     """One rig run in libcosim from `config`, OspSystemStructure.xml or rig.ssp: its operating
     point, any of it replaced by `values` (as point() gives them)."""
     from libcosimpy.CosimExecution import CosimExecution
@@ -162,7 +155,9 @@ def run_libcosim(stop, step, values=None, config=OSP):
     else:
         ex = CosimExecution.from_osp_config_file(str(config))
     index = {c: ex.slave_index_from_instance_name(c) for c in ("Drillstring", "TopDrive")}
-    vr = {c: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for c, i in index.items()}
+    vr = {
+        c: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for c, i in index.items()
+    }
     for key, x in (values or {}).items():
         c, name = key.split(".")
         set_initial = ex.string_initial_value if isinstance(x, str) else ex.real_initial_value
@@ -170,13 +165,15 @@ def run_libcosim(stop, step, values=None, config=OSP):
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     rows = []
-    for k in range(round(stop / step)):
+    for k in steps(stop, step, label):
         assert ex.step(), f"libcosim step {k} failed"
-        rows.append([obs.last_real_values(index[fmu], [vr[fmu][name]])[0] for name, fmu in SIGNALS.items()])
+        rows.append(
+            [obs.last_real_values(index[fmu], [vr[fmu][name]])[0] for name, fmu in SIGNALS.items()]
+        )
     return table(rows, step)
 
 
-def run_ecos(stop, step, values=None, ssp=SSP):
+def run_ecos(stop, step, values=None, ssp=SSP, label=None):
     """One rig run in Ecos (ecospy) from rig.ssp: its operating point, any of it replaced by
     `values` (as point() gives them)."""
     from ecospy import EcosSimulation
@@ -193,125 +190,129 @@ def run_ecos(stop, step, values=None, ssp=SSP):
         else:
             # Without the set's name Ecos applies none of the bindings: the FMUs' defaults, 60 rpm.
             sim.init(parameter_set=pset)
-        for _ in range(round(stop / step)):
+        for _ in steps(stop, step, label):
             sim.step()
             rows.append([sim.get_real(f"{fmu}::{name}") for name, fmu in SIGNALS.items()])
         sim.terminate()
     return table(rows, step)
 
 
-def run_reference(values, stop, step):
+def run_reference(values, stop, step, label=None, fmus=None):
     """One rig run in this module's own master loop, from `values` (as point() gives them) and
     no system file: each FMU started at its values, then every step both FMUs step from t with
     the inputs their partner's outputs had at t (libcosim's and Ecos' fixed-step scheme)."""
-    slaves = {}
-    for c, fmu in (("TopDrive", TOPDRIVE), ("Drillstring", DRILLSTRING)):
-        md = read_model_description(str(fmu))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=c)
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        slaves[c] = s, vrs(fmu)
-    for key, x in values.items():
-        s, vr = slaves[key.split(".")[0]]
-        (s.setString if isinstance(x, str) else s.setReal)([vr[key.split(".")[1]]], [x])
-    for s, _ in slaves.values():
-        s.enterInitializationMode()
-        s.exitInitializationMode()
+    fmus = fmus or {"TopDrive": TOPDRIVE, "Drillstring": DRILLSTRING}
+    models = {c: Model(path) for c, path in fmus.items()}
+    slaves = {c: m.instance(c) for c, m in models.items()}
+    for c, s in slaves.items():
+        s.start({k.split(".")[1]: x for k, x in values.items() if k.split(".")[0] == c})
 
     def get(c, name):
-        s, vr = slaves[c]
-        return s.getReal([vr[name]])[0]
+        return slaves[c].get(name)[0]
 
     rows = []
-    for k in range(round(stop / step)):
+    for k in steps(stop, step, label):
         inputs = [(b, y, get(a, x)) for a, x, b, y in CONNECTIONS]
         for b, y, x in inputs:
-            slaves[b][0].setReal([slaves[b][1][y]], [x])
-        for s, _ in slaves.values():
-            s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+            slaves[b].set({y: x})
+        for s in slaves.values():
+            s.step(k * step, step)
         rows.append([get(fmu, name) for name, fmu in SIGNALS.items()])
-    for s, _ in slaves.values():
-        s.terminate()
-        s.freeInstance()
-        shutil.rmtree(s.unzipDirectory, ignore_errors=True)
+    for c, s in slaves.items():
+        s.free()
+        models[c].close()
     return table(rows, step)
 
 
 MASTERS = {"libcosim": run_libcosim, "fmpy": run_fmpy, "ecos": run_ecos}
 
 
-def run(controller, rpm_value, stop, step, master, torque0=None):
-    speed = rpm(rpm_value)
+def run(controller, rpm_value, stop, step, master, torque0=None, window=None, label=None):
+    """One controller's run at `rpm_value`; `window`: the FMU's ssi_window (s), if not its
+    default."""
+    speed = rad_s(rpm_value)
     if torque0 is None:
         torque0 = steady_surface_torque(speed)
-    return MASTERS[master](stop, step, point(controller, speed, torque0))
+    values = point(controller, speed, torque0)
+    if window is not None:
+        values["Drillstring.ssi_window"] = window
+    return MASTERS[master](stop, step, values, label=label)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--rpm", type=float, default=30.0, help="top-drive speed setpoint (rpm)")
-    ap.add_argument("--stop", type=float, default=60.0, help="simulated time (s)")
-    ap.add_argument("--step", type=float, default=0.01, help="communication step (s)")
-    ap.add_argument("--window", type=float, default=20.0, help="SSI window at the end (s)")
-    ap.add_argument("--master", choices=list(MASTERS), default="libcosim")
-    ap.add_argument("--controllers", default=",".join(CONTROLLERS))
-    ap.add_argument("--out", default="out/rig", help="directory for rig.csv and rig.png")
-    ap.add_argument("--figure", default=None, help="also save the figure here (e.g. docs/figures/rig.png)")
-    a = ap.parse_args()
+def ssi(r, window):
+    """(the FMU's SSI at the end, the SSI of the bit speed's running 1 s mean), both over the
+    last `window` s."""
+    t, w = r["time"], r["bit_angular_velocity"]
+    return r["stick_slip_index"][-1], stick_slip_index(*running_mean(t, w), window)
+
+
+def main(a, model=None):
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    torque0 = steady_surface_torque(rpm(a.rpm))
-    print(f"rig: {a.rpm:g} rpm, default WOB setpoint, {a.stop:g} s, step {a.step:g} s, {a.master}; "
-          f"steady surface torque {torque0 / 1e3:.3f} kN·m", flush=True)
+    torque0 = steady_surface_torque(rad_s(a.rpm), a.fmu)
+    print(
+        f"rig: {a.rpm:g} rpm, default WOB setpoint, {a.horizon:g} s, step {a.step:g} s, "
+        f"{a.master}; steady surface torque {torque0 * KN:.3f} kN·m",
+        flush=True,
+    )
     runs = {}
-    for c in a.controllers.split(","):
+    for c in a.controllers:
         t0 = time.time()
-        runs[c] = run(c, a.rpm, a.stop, a.step, a.master, torque0)
+        runs[c] = run(c, a.rpm, a.horizon, a.step, a.master, torque0, a.window, label=c)
         runs[c]["wall"] = time.time() - t0
         print(f"  {c}: {runs[c]['wall']:.0f} s wall", flush=True)
-    print(f"| controller | SSI, last {a.window:g} s | SSI of the 1 s mean | bit speed min–max (rpm) | "
-          "surface torque mean, min–max (kN·m) | top speed min–max (rpm) | motor torque max (kN·m) | wall (s) |")
+        write_csv(out / "rig.csv", runs)  # each controller as it finishes
+    print(
+        f"| controller | SSI, last {a.window:g} s | SSI of the 1 s mean | bit speed min–max "
+        "(rpm) | surface torque mean, min–max (kN·m) | top speed min–max (rpm) | motor torque "
+        "max (kN·m) | wall (s) |"
+    )
     print("|" + "---|" * 8)
-    ssi = {}
+    ssis = {}
     for c, r in runs.items():
-        t, w = r["time"], r["bit_angular_velocity"]
+        t, w = r["time"], r["bit_angular_velocity"] * RPM
         m = t >= t[-1] - a.window + 1e-9
-        ssi[c] = (stick_slip_index(t, w, a.window), stick_slip_index(*running_mean(t, w), a.window))
-        ts, top = r["surface_torque"][m], r["top_drive_speed"][m] * 30 / np.pi
-        print(f"| {c} | {ssi[c][0]:.3f} | {ssi[c][1]:.3f} | {w[m].min() * 30 / np.pi:.1f}–{w[m].max() * 30 / np.pi:.1f} | "
-              f"{ts.mean() / 1e3:.2f}, {ts.min() / 1e3:.2f}–{ts.max() / 1e3:.2f} | {top.min():.1f}–{top.max():.1f} | "
-              f"{np.abs(r['motor_torque'][m]).max() / 1e3:.2f} | {r['wall']:.0f} |")
-    for c in ssi:
-        if "stiff_pi" in ssi and c != "stiff_pi":
-            raw, mean = (ssi[c][k] / ssi["stiff_pi"][k] for k in (0, 1))
+        ssis[c] = ssi(r, a.window)
+        ts, top = r["surface_torque"][m] * KN, r["top_drive_speed"][m] * RPM
+        print(
+            f"| {c} | {ssis[c][0]:.3f} | {ssis[c][1]:.3f} | {w[m].min():.1f}–{w[m].max():.1f} | "
+            f"{ts.mean():.2f}, {ts.min():.2f}–{ts.max():.2f} | {top.min():.1f}–{top.max():.1f} | "
+            f"{np.abs(r['motor_torque'][m]).max() * KN:.2f} | {r['wall']:.0f} |"
+        )
+    for c in ssis:
+        if "stiff_pi" in ssis and c != "stiff_pi":
+            raw, mean = (ssis[c][k] / ssis["stiff_pi"][k] for k in (0, 1))
             print(f"{c}: SSI {raw:.3f} of stiff_pi's, of the 1 s mean {mean:.3f}")
-    with open(out / "rig.csv", "w") as f:
+    plot(runs, a, out / "rig.png", a.figure)
+    return 0
+
+
+def write_csv(path, runs):
+    with open(path, "w") as f:
         names = ["time"] + [f"{c}.{s}" for c in runs for s in SIGNALS]
         f.write(",".join(names) + "\n")
         t = next(iter(runs.values()))["time"]
         cols = [t] + [runs[c][s] for c in runs for s in SIGNALS]
         for row in zip(*cols):
             f.write(",".join(f"{x:.9g}" for x in row) + "\n")
-    plot(runs, a, out / "rig.png", a.figure)
 
 
 def plot(runs, a, path, extra):
-    import matplotlib
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for c, r in runs.items():
         t = r["time"]
-        ax[0].plot(t, r["bit_angular_velocity"] * 30 / np.pi, lw=0.8, label=c)
-        ax[1].plot(t, r["surface_torque"] / 1e3, lw=0.8, label=c)
+        ax[0].plot(t, r["bit_angular_velocity"] * RPM, lw=0.8, label=c)
+        ax[1].plot(t, r["surface_torque"] * KN, lw=0.8, label=c)
         ax[2].plot(t, r["stick_slip_index"], lw=1.0, label=c)
     ax[0].set_ylabel("bit speed (rpm)")
     ax[1].set_ylabel("surface torque (kN·m)")
-    ax[2].set_ylabel("stick-slip index (20 s)")
+    ax[2].set_ylabel(f"stick-slip index ({a.window:g} s)")
     ax[2].set_xlabel("time (s)")
-    ax[0].set_title(f"The rig at {a.rpm:g} rpm, 100 kN WOB setpoint: TopDrive controllers ({a.master})")
+    ax[0].set_title(
+        f"The rig at {a.rpm:g} rpm, 100 kN WOB setpoint: TopDrive controllers ({a.master})"
+    )
     for x in ax:
         x.grid(alpha=0.3)
         x.legend(loc="upper right", fontsize=8)
@@ -319,8 +320,5 @@ def plot(runs, a, path, extra):
     fig.savefig(path, dpi=110)
     if extra:
         fig.savefig(extra, dpi=110)
+    plt.close(fig)
     print(f"wrote {path}" + (f" and {extra}" if extra else ""))
-
-
-if __name__ == "__main__":
-    main()

@@ -1,0 +1,260 @@
+"""Parameter sweeps on the study engine: one FMU run per grid point, stick-slip maps.
+
+Axes (NAME=v1,v2,... or NAME=start:stop:count) and fixed values are any FMI input or parameter,
+in SI units, typed by the modelDescription. The grid is the product of the axes, the first axis
+slowest. A run: the FMU started at the point's values (steady drilling at those inputs), then
+steps of DT = 0.01 s to the horizon. Results per point: stick_slip_index at the horizon (the
+FMU's own, over its last ssi_window), the means of rop, surface_torque and weight_on_bit and
+the maximum of max_contact_force over the samples with t > horizon/2, and error: empty, or why
+the point failed. A failed point never stops the sweep.
+
+Writes DIR/sweep.csv (DIR/points_done.csv gets each point as it finishes; DIR/runs/ caches the
+runs); DIR/ssi_map.png when two of the axes are wob_setpoint and top_drive_speed (one panel per
+value of any further axes); DIR/sweep_NAME.png when there is one axis.
+"""
+
+import csv
+import hashlib
+import json
+import os
+import pathlib
+
+import numpy as np
+
+from . import signal, study
+from .fmu import BadInput, parse_assignment
+
+DT = 0.01
+RESULTS = [
+    "stick_slip_index",
+    "mean_rop",
+    "mean_surface_torque",
+    "mean_weight_on_bit",
+    "max_contact_force",
+]
+COLUMNS = RESULTS + ["error"]
+RECORDED = ["stick_slip_index", "rop", "surface_torque", "weight_on_bit", "max_contact_force"]
+MAP_AXES = ("wob_setpoint", "top_drive_speed")
+
+
+def parse_axis(model, spec):
+    """NAME=v1,v2,... or NAME=start:stop:count (Real or Integer) -> (name, values), each value
+    checked against the variable's range."""
+    name, rest = parse_assignment(spec, "--axis")
+    var = model.settable(name, "--axis")
+    parts = rest.split(":")
+    if var.type in ("Real", "Integer") and len(parts) == 3:
+        try:
+            lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+        except ValueError:
+            raise BadInput(f"--axis {spec!r}: expected start:stop:count") from None
+        vals = np.linspace(lo, hi, n)
+        vals = [float(v) for v in vals] if var.type == "Real" else [int(round(v)) for v in vals]
+        for v in vals:
+            model.check(name, v, "--axis")
+        return name, vals
+    return name, [model.parse(name, v, "--axis") for v in rest.split(",")]
+
+
+def format_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def grid(axes):
+    """The points of the product of the axes, the first axis slowest, as dicts."""
+    points = [{}]
+    for name, vals in axes:
+        points = [dict(p, **{name: v}) for p in points for v in vals]
+    return points
+
+
+def point_key(values, horizon):
+    text = json.dumps([sorted((k, format_value(v)) for k, v in values.items()), horizon])
+    return "point-" + hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def row_of(result, horizon):
+    """A point's result columns from its recorded outputs (NaN if it failed)."""
+    if result["error"]:
+        return dict({k: float("nan") for k in RESULTS}, error=result["error"])
+    n = round(horizon / DT)
+    rec = {k: result[k][: n + 1] for k in RECORDED}  # a cached longer run, cut at the horizon
+    last = slice(n // 2 + 1, n + 1)  # the samples at t > horizon/2
+    return {
+        "stick_slip_index": float(rec["stick_slip_index"][n]),
+        "mean_rop": float(np.mean(rec["rop"][last])),
+        "mean_surface_torque": float(np.mean(rec["surface_torque"][last])),
+        "mean_weight_on_bit": float(np.mean(rec["weight_on_bit"][last])),
+        "max_contact_force": float(np.max(rec["max_contact_force"][last])),
+        "error": "",
+    }
+
+
+def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress=True):
+    """Runs the grid of `axes` ([(name, values)]) with the fixed `start` values and writes
+    DIR/sweep.csv and the plots. Returns (rows, maps): rows are dicts with the axis values and
+    COLUMNS, in grid order; maps are what ssi_map.png shows (see plot_map)."""
+    if round(horizon / DT) < 2:
+        raise BadInput(f"--horizon {horizon:g}: shorter than two steps of {DT} s")
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    points = grid(axes)
+    names = [n for n, _ in axes]
+    runs = [
+        study.Run(
+            point_key(dict(start, **p), horizon), dict(start, **p), horizon, DT, tuple(RECORDED)
+        )
+        for p in points
+    ]
+    index = {r.key: i for i, r in enumerate(runs)}
+    rows = [None] * len(runs)
+    stats = {"cpu": 0.0}
+    # Each point as it finishes, so an interrupted sweep keeps the points it had.
+    with open(out / "points_done.csv", "w", newline="") as done_file:
+        done = csv.writer(done_file)
+        done.writerow(names + COLUMNS)
+
+        def finished(run, result):
+            i = index[run.key]
+            rows[i] = dict(points[i], **row_of(result, horizon))
+            stats["cpu"] += result["cpu"]
+            done.writerow(csv_row(names, rows[i]))
+            done_file.flush()
+
+        study.run_all(fmu, runs, out / "runs", scheduler, workers, progress, finished)
+    if progress:
+        print(
+            f"{len(rows)} points, {sum(1 for r in rows if r['error'])} failed; "
+            f"{stats['cpu']:.1f} s CPU in the points"
+        )
+    write_csv(out / "sweep.csv", names, rows)
+    maps = plot_map(axes, rows, out / "ssi_map.png")
+    if len(axes) == 1:
+        plot_line(axes[0][0], rows, out / f"sweep_{axes[0][0]}.png")
+    return rows, maps
+
+
+def write_csv(path, names, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(names + COLUMNS)
+        for r in rows:
+            w.writerow(csv_row(names, r))
+
+
+def csv_row(names, row):
+    return [format_value(row[k]) for k in names + COLUMNS]
+
+
+# --- plots ----------------------------------------------------------------------------------
+
+
+def _label(name, value):
+    if name == "config_file":
+        return f"config_file = {os.path.basename(value) or '(embedded)'}"
+    return f"{name} = {format_value(value)}"
+
+
+def plot_map(axes, rows, path, titles=None):
+    """The WOB × rpm stick-slip map when two axes are wob_setpoint and top_drive_speed: SSI as
+    colour, the boundary SSI = 1 as a contour, one panel per value of the other axes. Returns
+    [(panel title, rpm values, kN values, SSI grid [wob, rpm])] as plotted (NaN for a failed
+    point), or [] without those axes."""
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import TwoSlopeNorm
+
+    names = [n for n, _ in axes]
+    if not all(a in names for a in MAP_AXES):
+        return []
+    vals = dict(axes)
+    wob = np.array(sorted(set(vals["wob_setpoint"])), dtype=float)
+    tds = np.array(sorted(set(vals["top_drive_speed"])), dtype=float)
+    others = [n for n in names if n not in MAP_AXES]
+    panels = {}
+    for r in rows:
+        key = tuple(r[n] for n in others)
+        z = panels.setdefault(key, np.full((len(wob), len(tds)), np.nan))
+        i = np.searchsorted(wob, r["wob_setpoint"])
+        j = np.searchsorted(tds, r["top_drive_speed"])
+        z[i, j] = r["stick_slip_index"]
+    finite = [z[np.isfinite(z)] for z in panels.values()]
+    top = max([1.5] + [float(f.max()) for f in finite if f.size])
+    norm = TwoSlopeNorm(vmin=0.0, vcenter=1.0, vmax=top)
+    x, y = tds * signal.RPM, wob * signal.KN
+    fig, axs = plt.subplots(
+        1,
+        len(panels),
+        figsize=(5.2 * len(panels) + 0.8, 4.4),
+        squeeze=False,
+        constrained_layout=True,
+    )
+    maps = []
+    for k, (key, z) in enumerate(panels.items()):
+        ax = axs[0][k]
+        title = (titles or {}).get(key) or (
+            ", ".join(_label(n, v) for n, v in zip(others, key)) or "stick-slip map"
+        )
+        mesh = ax.pcolormesh(
+            x, y, np.ma.masked_invalid(z), shading="nearest", cmap="RdYlBu_r", norm=norm
+        )
+        ok = np.isfinite(z)
+        if len(x) > 1 and len(y) > 1 and ok.any() and z[ok].min() < 1.0 < z[ok].max():
+            cs = ax.contour(x, y, np.ma.masked_invalid(z), levels=[1.0], colors="k", linewidths=1.8)
+            ax.clabel(cs, fmt="SSI = 1", fontsize=8)
+        if z.size <= 150:
+            for i in range(len(y)):
+                for j in range(len(x)):
+                    ax.text(
+                        x[j],
+                        y[i],
+                        "failed" if not ok[i, j] else f"{z[i, j]:.2f}",
+                        ha="center",
+                        va="center",
+                        fontsize=7,
+                    )
+        ax.set_xlabel("top-drive speed (rpm)")
+        ax.set_ylabel("WOB setpoint (kN)")
+        ax.set_title(title, fontsize=10)
+        maps.append((title, x, y, z))
+    fig.colorbar(mesh, ax=axs[0].tolist(), label="stick-slip index (ω_max − ω_min)/(2 ω_mean)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return maps
+
+
+def plot_line(name, rows, path):
+    """The results against a single axis."""
+    import matplotlib.pyplot as plt
+
+    scale, unit = {"top_drive_speed": (signal.RPM, "rpm"), "wob_setpoint": (signal.KN, "kN")}.get(
+        name, (1.0, "")
+    )
+    xs = [r[name] for r in rows]
+    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in xs)
+    x = [v * scale for v in xs] if numeric else list(range(len(xs)))
+    panels = [
+        ("stick_slip_index", 1.0, "SSI"),
+        ("mean_rop", signal.M_PER_H, "mean ROP (m/h)"),
+        ("mean_surface_torque", signal.KN, "mean surface torque (kN·m)"),
+        ("mean_weight_on_bit", signal.KN, "mean WOB (kN)"),
+        ("max_contact_force", signal.KN, "max contact force (kN)"),
+    ]
+    fig, axs = plt.subplots(1, len(panels), figsize=(19, 3.6), constrained_layout=True)
+    for ax, (col, s, label) in zip(axs, panels):
+        ax.plot(x, [r[col] * s for r in rows], "o-")
+        ax.set_ylabel(label)
+        ax.set_xlabel(f"{name} ({unit})" if unit else name)
+        if not numeric:
+            ax.set_xticks(x, [_label(name, v).split(" = ")[1] for v in xs], rotation=30)
+        if col == "stick_slip_index":
+            ax.axhline(1.0, color="k", lw=0.8, ls="--")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(args, model=None):
+    sweep(args.fmu, args.axes, args.start, args.horizon, args.out, args.scheduler, args.workers)
+    print(f"results in {pathlib.Path(args.out) / 'sweep.csv'}")
+    return 0

@@ -21,7 +21,6 @@ import numpy as np
 # workers by value (cloudpickle), with the modules they use by name.
 from fmpy import fmi1, fmi2
 
-ERROR = 3  # fmi2Status of a refused call; 2 is Discard, 4 Fatal
 SETTABLE = ("input", "parameter")
 
 
@@ -113,8 +112,9 @@ class Model:
             lo = float(var.min) if var.min is not None else -math.inf
             hi = float(var.max) if var.max is not None else math.inf
             if not lo <= value <= hi:
+                bounds = f"[{var.min or '-inf'}, {var.max or 'inf'}]"
                 raise BadInput(
-                    f"{option}: {name} = {value:g} is outside [{var.min}, {var.max}]"
+                    f"{option}: {name} = {value:g} is outside {bounds}"
                     f" ({self.path.name}'s modelDescription.xml)"
                 )
         if name == "config_file":

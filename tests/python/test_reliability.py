@@ -44,9 +44,7 @@ def saved(md, unzipped):
     a = Slave(md, unzipped, name="source")
     a.start()
     run_steps(a, 20, 0.005)
-    state = a.fmu.getFMUstate()
-    blob = a.fmu.serializeFMUstate(state)
-    a.fmu.freeFMUstate(state)
+    blob = a.save()
     after = run_steps(a, 30, 0.005, t0=0.1)
     a.free()
     print(f"\nserialized state of the 750 m string: {len(blob)} bytes")
@@ -81,9 +79,7 @@ def refuse(slave, data, *words):
 
 def still_usable(slave, blob, after):
     """The instance takes the good state and continues exactly as the original did."""
-    state = slave.fmu.deSerializeFMUstate(blob)
-    slave.fmu.setFMUstate(state)
-    slave.fmu.freeFMUstate(state)
+    slave.restore(blob)
     assert run_steps(slave, 30, 0.005, t0=0.1) == after
 
 

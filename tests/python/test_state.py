@@ -22,16 +22,14 @@ def test_serialized_state_continues_identically_in_a_fresh_instance(md, unzipped
     a = Slave(md, unzipped, name="a")
     a.start()
     run_steps(a, 25, 0.004)
-    blob = a.fmu.serializeFMUstate(a.fmu.getFMUstate())
+    blob = a.save()
     assert bytes(blob[:8]) == b"DSFMUST\0"
     expected = run_steps(a, 40, 0.004, t0=0.1)
     b = Slave(md, unzipped, name="b")
     b.start()
-    state = b.fmu.deSerializeFMUstate(blob)
-    b.fmu.setFMUstate(state)
+    b.restore(blob)
     got = run_steps(b, 40, 0.004, t0=0.1)
     assert got == expected
-    b.fmu.freeFMUstate(state)
     # A corrupted blob is refused with a message.
     bad = bytearray(blob)
     bad[0:8] = b"NOTSTATE"

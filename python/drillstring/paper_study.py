@@ -15,6 +15,7 @@ import pathlib
 
 import matplotlib.pyplot as plt
 import numpy as np
+from tqdm import tqdm
 
 from . import cases, study
 from .signal import RPM, peak, spectrum
@@ -139,7 +140,7 @@ def run_matrix(args, out):
 
     def finished(run, result):
         status = f"FAILED: {result['error']}" if result["error"] else "done"
-        print(f"  {run.key}: {status} ({result['wall']:.0f} s wall)", flush=True)
+        tqdm.write(f"  {run.key}: {status} ({result['wall']:.0f} s wall)")
 
     study.run_all(args.fmu, todo, out / "runs", args.scheduler, args.workers, True, finished)
 

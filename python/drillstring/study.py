@@ -245,17 +245,21 @@ def run_all(fmu, runs, cache, scheduler=None, workers=None, progress=True, done=
     return results
 
 
+def package_zip(directory):
+    """This package's modules in directory/drillstring.zip, importable from the zip."""
+    path = directory / "drillstring.zip"
+    here = pathlib.Path(__file__).resolve().parent
+    with zipfile.ZipFile(path, "w") as z:
+        for module in sorted(here.glob("*.py")):
+            z.write(module, f"drillstring/{module.name}")
+    return path
+
+
 def _compute(
     todo, fmu_bytes, configs, digest, cache, sigs, scheduler, workers, progress, done, total
 ):
     name = f"drillstring-study-{digest[:16]}"
     if scheduler:
-        # Remote workers need not have this package: it travels by value.
-        import cloudpickle
-
-        import drillstring
-
-        cloudpickle.register_pickle_by_value(drillstring)
         cluster, client = None, Client(scheduler)
     else:
         os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -272,6 +276,11 @@ def _compute(
         total=total, initial=total - len(todo), unit="run", disable=not progress, file=sys.stderr
     )
     try:
+        if scheduler:
+            # The workers need not have this repository: the package goes to them as a zip
+            # (Dask gives it to workers that join later too).
+            with tempfile.TemporaryDirectory() as tmp:
+                client.upload_file(str(package_zip(pathlib.Path(tmp))))
         client.register_plugin(FMUPlugin(fmu_bytes, configs), name=name)
         futures = {client.submit(_task, name, r, pure=False): r for r in todo}
         for fut in as_completed(futures):
@@ -289,8 +298,12 @@ def _compute(
             if done:
                 done(r, result)
             bar.update(1)
-        client.unregister_worker_plugin(name)
     finally:
+        # A cluster keeps a registered plugin and gives it to every worker that joins.
+        try:
+            client.unregister_worker_plugin(name)
+        except Exception:  # never registered, or the scheduler is gone
+            pass
         bar.close()
         client.close()
         if cluster is not None:

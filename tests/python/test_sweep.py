@@ -4,10 +4,14 @@ CSV and the map agree, a repeated sweep comes from the cache, an interrupted one
 finished."""
 
 import csv
+import socket
+import subprocess
+import sys
 
 import fmpy
 import numpy as np
 import pytest
+from distributed import Client
 
 from conftest import SHORT
 from drillstring import study, sweep
@@ -119,6 +123,69 @@ def test_a_repeated_sweep_comes_from_the_cache(result, fmu_path):
         H,
         out,
         scheduler="tcp://127.0.0.1:9",
+        progress=False,
+    )
+    assert again == rows
+
+
+# A Dask worker on a machine without this repository: the package's editable finder removed.
+WORKER = """
+import sys
+sys.meta_path = [f for f in sys.meta_path
+                 if not getattr(f, "__module__", "").startswith("__editable__")]
+try:
+    import drillstring
+    raise SystemExit("drillstring is importable")
+except ImportError:
+    pass
+from distributed.cli.dask_worker import main
+sys.argv = ["dask-worker", sys.argv[1], "--nthreads", "1", "--no-nanny"]
+main()
+"""
+
+
+@pytest.fixture
+def scheduler(tmp_path):
+    """A Dask scheduler and one worker that cannot import the package: its address."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    procs = [
+        subprocess.Popen(
+            [*dask, "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0"],
+            stderr=subprocess.DEVNULL,
+        )
+    ]
+    (tmp_path / "worker.py").write_text(WORKER)
+    procs.append(
+        subprocess.Popen(
+            [sys.executable, str(tmp_path / "worker.py"), address],
+            cwd=tmp_path,
+            stderr=subprocess.DEVNULL,
+        )
+    )
+    yield address
+    for p in procs:
+        p.terminate()
+        p.wait(timeout=30)
+
+
+def test_a_cluster_without_the_package_runs_the_sweep(result, fmu_path, scheduler, tmp_path):
+    """Through --scheduler, on a worker that has the requirements but not this repository (the
+    package goes to it as a zip, the FMU and the scenario inside a plugin): the same rows as the
+    LocalCluster's, bit for bit."""
+    _, rows, _ = result
+    with Client(scheduler) as client:
+        client.wait_for_workers(1, timeout=60)  # none if the package were importable there
+    again, _ = sweep.sweep(
+        fmu_path,
+        AXES,
+        {"config_file": str(SHORT)},
+        H,
+        tmp_path / "out",
+        scheduler=scheduler,
         progress=False,
     )
     assert again == rows

@@ -4,7 +4,9 @@ names it may have meant, a value outside the variable's min/max from modelDescri
 missing FMU, an unreadable scenario)."""
 
 import csv
+import signal
 import subprocess
+import time
 
 import fmpy
 import numpy as np
@@ -146,3 +148,21 @@ def test_run_writes_what_fmpy_simulates(fmu_path, tmp_path):
     for name in ("time", "bit_angular_velocity", "weight_on_bit", "surface_torque", "rop"):
         np.testing.assert_array_equal([float(r[name]) for r in rows], ref[name], err_msg=name)
     assert (tmp_path / "default.png").stat().st_size > 10_000
+
+
+def test_ctrl_c_keeps_what_was_simulated(fmu_path, tmp_path):
+    """SIGINT (Ctrl-C) during `drillstring run`: status 130, one line saying so, and the CSV
+    holds the steps done so far, on the communication points."""
+    p = subprocess.Popen(
+        [str(COMMAND), "run", "--fmu", fmu_path, "--horizon", "600", "--scenario", str(SHORT),
+         "--out", str(tmp_path)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    time.sleep(4)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert err.strip().splitlines()[-1].endswith(f"interrupted; what finished is in {tmp_path}")
+    t = np.loadtxt(tmp_path / "default.csv", delimiter=",", skiprows=1, usecols=0, ndmin=1)
+    assert len(t) > 10 and t[-1] < 600
+    np.testing.assert_allclose(t, 0.01 * np.arange(len(t)), atol=1e-9)

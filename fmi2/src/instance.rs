@@ -263,9 +263,15 @@ impl<M: Model> Instance<M> {
         stop: Option<f64>,
     ) -> Status {
         self.run(Call::SetupExperiment, |inst| {
-            if !start.is_finite() || stop.is_some_and(|t| !t.is_finite() || t < start) {
+            if !start.is_finite() {
                 return Err(Error::new(format!(
-                    "invalid start time {start} or stop time {stop:?}"
+                    "invalid start time {start} s: it must be finite"
+                )));
+            }
+            if let Some(t) = stop.filter(|t| !t.is_finite() || *t < start) {
+                return Err(Error::new(format!(
+                    "invalid stop time {t} s: it must be finite and not before the start time \
+                     {start} s"
                 )));
             }
             if let Some(tol) = tolerance {

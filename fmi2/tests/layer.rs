@@ -551,3 +551,22 @@ fn instantiate_checks_the_guid_and_the_resource_uri() {
     let made = Instance::<Lag>::new("lag", Lag::GUID, Some("http://host/r"), false, sink);
     assert!(made.err().unwrap().contains("only file URIs are supported"));
 }
+
+/// fmi2SetupExperiment refuses a stop time before the start and a non-finite start, each with a
+/// message in the importer's terms (seconds, not the layer's types).
+#[test]
+fn setup_experiment_names_the_bad_time() {
+    let (mut inst, log) = instance();
+    assert_eq!(inst.setup_experiment(None, 0.0, Some(-1.0)), Status::Error);
+    assert_eq!(
+        last(&log),
+        "fmi2SetupExperiment: invalid stop time -1 s: it must be finite and not before the start \
+         time 0 s"
+    );
+    let (mut inst, log) = instance();
+    assert_eq!(inst.setup_experiment(None, f64::NAN, None), Status::Error);
+    assert_eq!(
+        last(&log),
+        "fmi2SetupExperiment: invalid start time NaN s: it must be finite"
+    );
+}

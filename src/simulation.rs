@@ -218,7 +218,7 @@ impl Simulation {
     }
 
     /// The model, to change between steps (its inputs, or its contact taken away) or to evaluate
-    /// as a [`Dynamics`] at the committed state; the integrator's state stays as it is.
+    /// as a [`Dynamics`](solver::Dynamics) at the committed state; the integrator's state stays as it is.
     pub fn model_mut(&mut self) -> &mut Model {
         &mut self.model
     }

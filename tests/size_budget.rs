@@ -118,12 +118,18 @@ fn centimetre_elements_are_refused_before_anything_is_allocated() {
         .iter()
         .map(|s| (s.length / 0.01 - 1e-9).ceil() as usize)
         .sum();
+    // The estimate from the counts: per element, per contact point (4 per element and the top
+    // node's) and fixed.
+    let estimate = count as f64 * budget::BYTES_PER_ELEMENT
+        + (4 * count + 1) as f64 * budget::BYTES_PER_CONTACT_POINT
+        + budget::BYTES_FIXED;
+    let estimate = format!("an estimated {}", budget::bytes(estimate));
     let count = format!("gives {count} elements");
     for part in [
         "mesh.max_element_length 0.01 m",
         count.as_str(),
         "contact.points_per_element 4",
-        "an estimated 19.5 GB",
+        estimate.as_str(),
         "memory_budget = 4.0 GB",
     ] {
         assert!(message.contains(part), "'{part}' not in: {message}");

@@ -62,7 +62,7 @@ def test_centimetre_elements_are_refused_in_seconds_and_the_host_survives(md, un
         "elements",
         "unknowns",
         "contact points",
-        "an estimated 19.5 GB",
+        "an estimated 17.9 GB",
         "memory_budget = 4.0 GB",
     ]:
         assert words in text, f"{words!r} not in: {text}"

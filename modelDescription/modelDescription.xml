@@ -43,8 +43,8 @@
     <!-- 2 --><ScalarVariable name="wob_setpoint" valueReference="2" causality="input" variability="continuous" description="the WOB the autodriller holds (and W0 of the prescribed law); no effect on the formation and detournay laws when autodriller is false">
       <Real unit="N" displayUnit="kN" min="0" start="100000"/>
     </ScalarVariable>
-    <!-- 3 --><ScalarVariable name="block_velocity" valueReference="3" causality="input" variability="continuous" description="downward feed velocity of the top of the string when autodriller is false (ignored by the autodriller)">
-      <Real unit="m/s" min="0" start="0.0035"/>
+    <!-- 3 --><ScalarVariable name="block_velocity" valueReference="3" causality="input" variability="continuous" description="feed velocity of the top of the string, positive down, negative pulling up (picking up off bottom), when autodriller is false (ignored by the autodriller); at most max_block_velocity's largest value either way">
+      <Real unit="m/s" min="-1" max="1" start="0.0035"/>
     </ScalarVariable>
     <!-- 4 --><ScalarVariable name="bit_depth" valueReference="10" causality="output" variability="continuous" initial="calculated" description="measured depth of the bit">
       <Real unit="m"/>
@@ -265,6 +265,9 @@
     <!-- 76 --><ScalarVariable name="memory_budget" valueReference="141" causality="parameter" variability="fixed" initial="exact" description="size budget: a scenario whose estimated memory (elements, contact points, the band factorization, one saved state) is above it is refused at fmi2ExitInitializationMode before anything large is allocated">
       <Real unit="B" min="1e6" max="1e15" start="4e9"/>
     </ScalarVariable>
+    <!-- 77 --><ScalarVariable name="block_position" valueReference="58" causality="output" variability="continuous" initial="calculated" description="the travelling block's travel from its position at the start, positive down (negative: picked up); at most 30 m up">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -306,6 +309,7 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -346,6 +350,7 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="77"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -105,6 +105,13 @@ impl Drilling {
         wob_setpoint: f64,
         block_velocity: f64,
     ) -> Result<Steady, Error> {
+        if self.state.autodriller.is_none() && block_velocity < 0.0 {
+            return Err(Error::Start(format!(
+                "no steady drilling at block_velocity {block_velocity} m/s: the steady start \
+                 drills, so the block must feed down (block_velocity >= 0); pick up after the \
+                 start"
+            )));
+        }
         let law = &self.law;
         let wanted = match self.state.autodriller {
             Some(_) => Feed::Wob(wob_setpoint),

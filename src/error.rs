@@ -27,6 +27,8 @@ pub enum Error {
     /// The scenario is larger than the size budget allows, or a large buffer could not be
     /// allocated (the message names the key or the buffer, the count and the bytes).
     Memory(String),
+    /// A command the rig cannot carry out, e.g. pulling the block beyond its travel.
+    Rig(String),
 }
 
 impl std::fmt::Display for Error {
@@ -38,7 +40,8 @@ impl std::fmt::Display for Error {
             | Error::Start(m)
             | Error::Statics(m)
             | Error::State(m)
-            | Error::Memory(m) => f.write_str(m),
+            | Error::Memory(m)
+            | Error::Rig(m) => f.write_str(m),
             Error::Step(e) => e.fmt(f),
         }
     }

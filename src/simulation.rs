@@ -9,7 +9,7 @@ use crate::budget;
 use crate::config::{Scenario, StartKind};
 use crate::drilling::DrillingOutputs;
 use crate::solver::{self, Hht, HhtParams};
-use crate::system::{Inputs, Model, ModelState, ReferenceKernels};
+use crate::system::{Inputs, MAX_PULL_UP, Model, ModelState, ReferenceKernels};
 use crate::well::Vec3;
 
 /// The observable state (docs/fmi.md, "Outputs"), SI: the FMI outputs of the same names.
@@ -47,6 +47,8 @@ pub struct Outputs {
     pub hole_depth: f64,
     /// The top of the string's feed velocity: the autodriller's or the block velocity (m/s).
     pub feed_velocity: f64,
+    /// The travelling block's travel from the start, positive down (m).
+    pub block_position: f64,
     /// Internal integrator steps since the start.
     pub steps_taken: f64,
     /// The drilling indicators: ROP, depth of cut, MSE, stick-slip index, bit on bottom
@@ -196,8 +198,26 @@ impl Simulation {
         Ok(())
     }
 
-    /// Advances by h with internal steps no longer than `internal_step`.
+    /// The travelling block's travel from the start, positive down (m).
+    pub fn block_position(&self) -> f64 {
+        let q = self.hht.q();
+        let start = self.model.origin().positions[0];
+        self.model
+            .top()
+            .position([q[0], q[1], q[2]], [start.x, start.y, start.z])
+    }
+
+    /// Advances by h with internal steps no longer than `internal_step`. A step that would pull
+    /// the block more than [`MAX_PULL_UP`] above its start is refused before it is taken.
     pub fn step(&mut self, h: f64) -> Result<(), Error> {
+        let end = self.block_position() + self.model.top().feed() * h;
+        if end < -MAX_PULL_UP {
+            return Err(Error::Rig(format!(
+                "the block would be {:.2} m above its start after this step, beyond the rig's \
+                 {MAX_PULL_UP} m (one stand)",
+                -end
+            )));
+        }
         self.hht
             .advance(&mut self.model, h, self.internal_step)
             .map_err(Error::Step)
@@ -307,6 +327,7 @@ impl Simulation {
             max_penetration: max_of(|s| s.penetration),
             hole_depth: m.origin().md + drilling.bottom,
             feed_velocity: m.top().feed(),
+            block_position: self.block_position(),
             steps_taken: self.hht.steps_taken() as f64,
             drilling,
         }

@@ -385,8 +385,8 @@ impl fmi2::Model for Drillstring {
     }
 
     fn range_note(&self, v: &Variable, x: f64) -> &'static str {
-        if v.causality == Causality::Input && x < 0.0 {
-            " (the model keeps the bit on bottom and turning forwards)"
+        if v.vr == vr::TOP_DRIVE_SPEED && x < 0.0 {
+            " (the top drive turns the string forwards only)"
         } else {
             ""
         }

@@ -66,6 +66,7 @@ pub fn value(o: &Outputs, sensors: &Sensors, r: u32) -> f64 {
         vr::MSE => o.drilling.mse,
         vr::STICK_SLIP_INDEX => o.drilling.stick_slip_index,
         vr::FEED_VELOCITY => o.feed_velocity,
+        vr::BLOCK_POSITION => o.block_position,
         vr::STEPS_TAKEN => o.steps_taken,
         vr::BIT_ON_BOTTOM => f64::from(u8::from(o.drilling.on_bottom)),
         _ => f64::NAN,

@@ -18,7 +18,7 @@ mod top;
 
 pub use loads::ReferenceKernels;
 pub use start::Origin;
-pub use top::Top;
+pub use top::{MAX_PULL_UP, Top};
 
 use crate::Error;
 use crate::beam::{ElementMatrix, NODE_DOFS};

@@ -4,6 +4,11 @@
 
 use crate::feed::Autodriller;
 
+/// How far the travelling block may rise above where the run started (m): one stand of three
+/// 9.1 m joints pulled out of the hole; a step that would pull the block higher is refused
+/// (docs/drilling.md, "Off bottom and back").
+pub const MAX_PULL_UP: f64 = 30.0;
+
 /// The top of the string: its drive and its feed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Top {
@@ -60,6 +65,12 @@ impl Top {
         v[3] = self.speed;
         v[4..clamped].fill(0.0);
         a[..clamped].fill(0.0);
+    }
+
+    /// The block's travel from `start` (the top node's start position) along the axis, positive
+    /// down (m): the time integral of the feed.
+    pub fn position(&self, top: [f64; 3], start: [f64; 3]) -> f64 {
+        (0..3).map(|i| (top[i] - start[i]) * self.axis[i]).sum()
     }
 
     /// The axial force the hook carries: minus the top's reaction (rows 0–2) along the axis.

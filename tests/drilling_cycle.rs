@@ -1,0 +1,198 @@
+//! The drilling cycle off bottom (docs/drilling.md, "Off bottom and back"): the bit picked up
+//! off bottom and lowered back onto the bottom it cut, the hook load rotating off bottom, the
+//! drill-off test against its closed form, and the block's travel limit.
+
+use drillstring::adapter::{Drillstring, GUID, vr};
+use drillstring::config::Scenario;
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::system::{GRAVITY, Inputs};
+use fmi2::{Call, Kind, Status};
+use std::f64::consts::{PI, TAU};
+use std::path::Path;
+
+const SHORT: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/python/data/short_string.json"
+);
+
+/// The short string fed by the block (no autodriller), without the bottom's undulation.
+fn short_string_on_the_block() -> Scenario {
+    let mut sc = Scenario::from_file(Path::new(SHORT)).unwrap();
+    sc.feed.autodriller = false;
+    sc.bit.x0 = 0.0;
+    sc
+}
+
+/// Steps of 2 ms for `seconds` at block velocity `block`, the outputs after each.
+fn run(sim: &mut Simulation, block: f64, seconds: f64) -> Vec<Outputs> {
+    let inputs = Inputs {
+        block_velocity: block,
+        ..sim.model().inputs()
+    };
+    sim.model_mut().set_inputs(&inputs);
+    let n = (seconds / 2e-3).round() as usize;
+    (0..n)
+        .map(|_| {
+            sim.step(2e-3).unwrap();
+            sim.outputs()
+        })
+        .collect()
+}
+
+/// The string's axial compliance top to bit, Σ L/(EA) over its sections (m/N).
+fn axial_compliance(sc: &Scenario) -> f64 {
+    let e = sc.material.youngs_modulus;
+    sc.string
+        .iter()
+        .map(|s| s.length / (e * PI / 4.0 * (s.od * s.od - s.id * s.id)))
+        .sum()
+}
+
+/// Picked up at 5 cm/s, the bit leaves the bottom, carries nothing and cuts nothing; rotating
+/// off bottom with the block stopped, the hook load is the string's free weight; lowered again,
+/// the bit tags the bottom where it left it.
+#[test]
+fn off_bottom_and_back() {
+    let sc = short_string_on_the_block();
+    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    let drilling = run(&mut sim, Inputs::default().block_velocity, 1.0);
+    assert!(
+        drilling
+            .iter()
+            .all(|o| o.drilling.on_bottom && o.weight_on_bit > 50e3)
+    );
+
+    let up = run(&mut sim, -0.05, 4.0);
+    let left = up.iter().position(|o| !o.drilling.on_bottom).unwrap();
+    let cut = up[left].hole_depth;
+    for o in &up[left..] {
+        assert!(
+            !o.drilling.on_bottom,
+            "off bottom from {} s on",
+            left as f64 * 2e-3
+        );
+        assert_eq!((o.weight_on_bit, o.torque_on_bit), (0.0, 0.0));
+        assert_eq!(o.hole_depth, cut, "no cutting off bottom");
+    }
+    let last = up.last().unwrap();
+    assert!((last.block_position - (1.0 * 0.0035 - 4.0 * 0.05)).abs() < 1e-9);
+    assert!(cut - last.bit_depth > 0.05, "the bit well above the bottom");
+
+    // Rotating off bottom, the block stopped: the hook load is the free weight, the buoyed
+    // weight along the axis (the survey builds 2° over 1000 m, so cos(inc) ≥ 0.9995).
+    let hold = run(&mut sim, 0.0, 3.0);
+    let buoyancy = 1.0 - sc.mud.density / sc.material.density;
+    let weight: f64 = sc
+        .string
+        .iter()
+        .map(|s| sc.material.density * PI / 4.0 * (s.od * s.od - s.id * s.id) * s.length)
+        .sum::<f64>()
+        * GRAVITY
+        * buoyancy;
+    let late = &hold[hold.len() / 3..];
+    let hook = late.iter().map(|o| o.hook_load).sum::<f64>() / late.len() as f64;
+    assert!(
+        (hook / weight - 1.0).abs() < 5e-3,
+        "hook load {hook:.0} N, free weight {weight:.0} N"
+    );
+    assert!(late.iter().all(|o| o.hole_depth == cut));
+
+    // Lowered at 5 cm/s: the bit tags the bottom it left, within 1 cm.
+    let down = run(&mut sim, 0.05, 5.0);
+    let tag = down.iter().position(|o| o.drilling.on_bottom).unwrap();
+    assert!(down[..tag].iter().all(|o| o.hole_depth == cut));
+    // Within the communication step it tags in, the bit cuts for less than 2 ms.
+    assert!((down[tag].hole_depth - cut).abs() < 1e-6);
+    assert!(
+        (down[tag].bit_depth - cut).abs() < 0.01,
+        "tagged at {:.4} m, the bottom at {cut:.4} m",
+        down[tag].bit_depth
+    );
+}
+
+/// The drill-off test: the block stopped with the bit on bottom, the WOB decays as the bit drills
+/// off. With the drillability law ROP = c_d W ω/2π and the string (compliance 1/k_s) in series
+/// with the formation spring k_f, W(t) = W₀ exp(−t/τ), τ = 2π (1/k_s + 1/k_f)/(c_d ω).
+#[test]
+fn drill_off_decays_as_the_closed_form() {
+    let sc = short_string_on_the_block();
+    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    run(&mut sim, Inputs::default().block_velocity, 0.5);
+    let off = run(&mut sim, 0.0, 8.0);
+    let window = &off[1000..];
+    let omega = window.iter().map(|o| o.bit_angular_velocity).sum::<f64>() / window.len() as f64;
+    // Least squares of ln W against t over 2–8 s.
+    let (t, w): (Vec<f64>, Vec<f64>) = window
+        .iter()
+        .enumerate()
+        .map(|(k, o)| ((k as f64 + 1000.0) * 2e-3, o.weight_on_bit.ln()))
+        .unzip();
+    let n = t.len() as f64;
+    let (tm, wm) = (t.iter().sum::<f64>() / n, w.iter().sum::<f64>() / n);
+    let slope = t
+        .iter()
+        .zip(&w)
+        .map(|(a, b)| (a - tm) * (b - wm))
+        .sum::<f64>()
+        / t.iter().map(|a| (a - tm).powi(2)).sum::<f64>();
+    let tau = -1.0 / slope;
+    let expected = TAU * (axial_compliance(&sc) + 1.0 / sc.bit.kf) / (sc.bit.drillability * omega);
+    assert!(
+        (tau / expected - 1.0).abs() < 0.03,
+        "drill-off τ {tau:.3} s, closed form {expected:.3} s"
+    );
+    println!("drill-off: τ {tau:.3} s (FMU), {expected:.3} s (closed form)");
+}
+
+/// Through the FMI layer: a block velocity beyond ±1 m/s is refused; a step that would pull the
+/// block more than 30 m above its start is discarded, the state kept.
+#[test]
+fn the_block_stays_within_the_rig() {
+    let log = Box::new(|_: Status, _: &str, _: &str| {});
+    let mut inst = fmi2::Instance::<Drillstring>::new("cycle", GUID, None, false, log).unwrap();
+    assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    let real = |inst: &mut fmi2::Instance<Drillstring>, r: u32, x: f64| {
+        inst.set_numbers(Call::SetReal, Kind::Real, &[r], &[x])
+    };
+    assert_eq!(
+        inst.set_strings(&[vr::CONFIG_FILE], &[Some(SHORT.into())]),
+        Status::Ok
+    );
+    assert_eq!(
+        inst.set_numbers(Call::SetBoolean, Kind::Boolean, &[vr::AUTODRILLER], &[0.0]),
+        Status::Ok
+    );
+    assert_eq!(inst.enter_initialization(), Status::Ok);
+    assert_eq!(inst.exit_initialization(), Status::Ok);
+    assert_eq!(real(&mut inst, vr::BLOCK_VELOCITY, -1.5), Status::Error);
+    assert_eq!(real(&mut inst, vr::BLOCK_VELOCITY, 1.5), Status::Error);
+    assert_eq!(real(&mut inst, vr::BLOCK_VELOCITY, -1.0), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.01), Status::Ok);
+    assert_eq!(inst.do_step(0.01, 31.0), Status::Discard);
+    assert_eq!(inst.last_successful_time(), 0.01);
+    let mut block = [0.0];
+    assert_eq!(
+        inst.get_numbers(Call::GetReal, Kind::Real, &[vr::BLOCK_POSITION], &mut block),
+        Status::Ok
+    );
+    assert!((block[0] + 0.01).abs() < 1e-9, "{}", block[0]);
+}
+
+/// A steady start needs the bit fed down: a negative block velocity at the start is refused
+/// with a message that says so.
+#[test]
+fn a_steady_start_picking_up_is_refused() {
+    let sc = short_string_on_the_block();
+    let inputs = Inputs {
+        block_velocity: -0.01,
+        ..Inputs::default()
+    };
+    let e = Simulation::from_scenario(&sc, &inputs)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("block_velocity -0.01 m/s") && e.contains("feed down"),
+        "{e}"
+    );
+}

@@ -96,10 +96,20 @@ fn off_bottom_and_back() {
         "hook load {hook:.0} N, free weight {weight:.0} N"
     );
     assert!(late.iter().all(|o| o.hole_depth == cut));
+    let mean = |o: &[Outputs]| o.iter().map(|o| o.hook_load).sum::<f64>() / o.len() as f64;
+    let picking_up = mean(&up[up.len() / 2..]);
 
     // Lowered at 5 cm/s: the bit tags the bottom it left, within 1 cm.
     let down = run(&mut sim, 0.05, 5.0);
     let tag = down.iter().position(|o| o.drilling.on_bottom).unwrap();
+    println!(
+        "off bottom: hook load picking up at 5 cm/s {:.1} kN, rotating {:.1} kN (free weight \
+         {:.1} kN), slacking off at 5 cm/s {:.1} kN",
+        picking_up / 1e3,
+        hook / 1e3,
+        weight / 1e3,
+        mean(&down[tag / 2..tag]) / 1e3
+    );
     assert!(down[..tag].iter().all(|o| o.hole_depth == cut));
     // Within the communication step it tags in, the bit cuts for less than 2 ms.
     assert!((down[tag].hole_depth - cut).abs() < 1e-6);

@@ -206,3 +206,79 @@ fn a_steady_start_picking_up_is_refused() {
         "{e}"
     );
 }
+
+/// The soft-string hook load (N) of a string moving along the J-well of `tests/data/j_well.json`
+/// with the bit off bottom: from the bit up, dT/ds = w cos θ + f μ |w sin θ − T dθ/ds|, f = +1
+/// picking up (friction adds to the tension), −1 slacking off; θ from the survey (vertical to
+/// 200 m, an arc to 45° at 500 m, then straight), w the buoyed weight per length of each section.
+fn soft_string_hook_load(sc: &Scenario, mu: f64, f: f64) -> f64 {
+    let buoyancy = 1.0 - sc.mud.density / sc.material.density;
+    let mut tops = Vec::new();
+    let mut md = 0.0;
+    for s in &sc.string {
+        let w = sc.material.density * PI / 4.0 * (s.od * s.od - s.id * s.id) * GRAVITY;
+        tops.push((md, w * buoyancy));
+        md += s.length;
+    }
+    let weight = |md: f64| tops.iter().rev().find(|(top, _)| md >= *top).unwrap().1;
+    let build = (45f64.to_radians(), 200.0, 500.0);
+    let inclination = |md: f64| build.0 * ((md - build.1) / (build.2 - build.1)).clamp(0.0, 1.0);
+    let curvature = |md: f64| {
+        if md > build.1 && md < build.2 {
+            build.0 / (build.2 - build.1)
+        } else {
+            0.0
+        }
+    };
+    let ds = 1e-3;
+    let mut tension = 0.0;
+    let mut md = sc.bit_depth;
+    while md > 0.0 {
+        let m = (md - ds / 2.0).max(0.0);
+        let (w, theta) = (weight(m), inclination(m));
+        let normal = (w * theta.sin() - tension * curvature(m)).abs();
+        tension += (w * theta.cos() + f * mu * normal) * ds;
+        md -= ds;
+    }
+    tension
+}
+
+/// Pick-up and slack-off in a J-well, the string not turning: the hook loads against the
+/// soft-string model with axial friction, within 5 %; picking up is heavier than slacking off.
+#[test]
+fn pick_up_and_slack_off_in_a_j_well() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/j_well.json");
+    let mut sc = Scenario::from_file(Path::new(path)).unwrap();
+    sc.feed.autodriller = false;
+    sc.bit.x0 = 0.0;
+    let still = Inputs {
+        top_drive_speed: 0.0,
+        block_velocity: 0.0,
+        ..Inputs::default()
+    };
+    let mut sim = Simulation::from_scenario(&sc, &still).unwrap();
+    let mean = |o: &[Outputs]| o.iter().map(|o| o.hook_load).sum::<f64>() / o.len() as f64;
+    let up = run(&mut sim, -0.05, 8.0);
+    let picking_up = mean(&up[up.len() * 5 / 8..]);
+    assert!(up[up.len() / 2..].iter().all(|o| !o.drilling.on_bottom));
+    let down = run(&mut sim, 0.05, 6.0);
+    let slacking_off = mean(&down[down.len() * 2 / 3..]);
+    assert!(down.iter().all(|o| !o.drilling.on_bottom));
+    let mu = sc.friction.coefficient;
+    let (pu, so) = (
+        soft_string_hook_load(&sc, mu, 1.0),
+        soft_string_hook_load(&sc, mu, -1.0),
+    );
+    println!(
+        "J-well, μ {mu}: pick-up {:.1} kN (soft string {:.1}), slack-off {:.1} kN (soft string \
+         {:.1}), free {:.1} kN",
+        picking_up / 1e3,
+        pu / 1e3,
+        slacking_off / 1e3,
+        so / 1e3,
+        soft_string_hook_load(&sc, 0.0, 1.0) / 1e3
+    );
+    assert!((picking_up / pu - 1.0).abs() < 0.05);
+    assert!((slacking_off / so - 1.0).abs() < 0.05);
+    assert!(picking_up > slacking_off);
+}

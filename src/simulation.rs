@@ -185,17 +185,11 @@ impl Simulation {
     /// Restores a saved run of the same model: stepping on repeats the original bit for bit. A
     /// state that is refused leaves the run as it was.
     pub fn restore(&mut self, s: &SavedState) -> Result<(), Error> {
-        self.hht.check(&s.hht).map_err(Error::Step)?;
-        let before = self.save();
-        self.model.restore(&s.model)?;
-        if let Err(e) = self.hht.restore(&s.hht) {
-            // Only the saved matrix's factorization can fail after the checks: go back to the
-            // state before, whose matrix was factored when it was live.
-            self.model.restore(&before.model)?;
-            self.hht.restore(&before.hht).map_err(Error::Step)?;
-            return Err(Error::Step(e));
-        }
-        Ok(())
+        // Each part checks the whole of its state before it changes any of it; the model's part
+        // cannot fail once checked.
+        self.model.check(&s.model)?;
+        self.hht.restore(&s.hht).map_err(Error::Step)?;
+        self.model.restore(&s.model)
     }
 
     /// The travelling block's travel from the start, positive down (m).

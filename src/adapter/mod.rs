@@ -91,6 +91,23 @@ pub fn scenario_hash(sc: &Scenario) -> u32 {
     fmi2::state_format::crc32(format!("{sc:?}").as_bytes())
 }
 
+/// Refuses a state whose scenario (`config_file` `name`) had content hash `saved` when the
+/// scenario it names now has `hash`.
+fn same_scenario(name: &str, hash: u32, saved: u32) -> Result<(), Error> {
+    if hash == saved {
+        return Ok(());
+    }
+    let name = if name.is_empty() {
+        "the embedded default"
+    } else {
+        name
+    };
+    Err(Error::new(format!(
+        "the state was computed with another scenario: {name} (with the state's parameters) now \
+         has content hash {hash:08x}, the state's is {saved:08x}"
+    )))
+}
+
 /// The scenario `file` with the importer's parameters and bit law applied, validated.
 fn effective_scenario(
     file: &Scenario,
@@ -137,6 +154,15 @@ impl Drillstring {
         Ok(Some(sc))
     }
 
+    /// The scenario file `name` names: this instance's if it is its `config_file`, else read.
+    fn scenario_file(&self, name: &str) -> Result<Option<Scenario>, Error> {
+        if name == self.config_file {
+            Ok(self.file.clone())
+        } else {
+            self.read_config(name)
+        }
+    }
+
     /// Reads `config_file` and makes it the scenario.
     fn load_config(&mut self, name: &str) -> Result<(), Error> {
         self.file = self.read_config(name)?;
@@ -156,11 +182,14 @@ impl Drillstring {
         if self.sim.is_some() {
             return Ok(());
         }
-        let sim = self
+        let (sim, sc) = self
             .scenario()
-            .and_then(|sc| Simulation::from_scenario_reporting(&sc, &self.inputs, progress))
+            .and_then(|sc| {
+                Simulation::from_scenario_reporting(&sc, &self.inputs, progress)
+                    .map(|sim| (sim, sc))
+            })
             .map_err(|e| Error::new(format!("initialization: {e}")))?;
-        self.built_from = self.scenario().map_or(0, |sc| scenario_hash(&sc));
+        self.built_from = scenario_hash(&sc);
         self.sensors = outputs::Sensors::at(&sim, |r| self.overrides[index(r)].unwrap_or(start(r)));
         self.sim = Some(sim);
         self.refresh_outputs();
@@ -336,13 +365,8 @@ impl fmi2::Model for Drillstring {
         let same_setup = self.config_file == s.config_file
             && self.overrides == s.overrides
             && self.bit_law == s.bit_law;
-        let file = if self.config_file == s.config_file {
-            self.file.clone()
-        } else {
-            self.read_config(&s.config_file)?
-        };
         let (Some(run), Some(saved_hash)) = (&s.run, s.scenario) else {
-            self.file = file;
+            self.file = self.scenario_file(&s.config_file)?;
             self.config_file = s.config_file.clone();
             self.overrides = s.overrides.clone();
             self.bit_law = s.bit_law;
@@ -350,22 +374,22 @@ impl fmi2::Model for Drillstring {
             self.sim = None;
             return Ok(());
         };
-        let sc = effective_scenario(file.as_ref().unwrap_or(&self.base), &s.overrides, s.bit_law)?;
-        let hash = scenario_hash(&sc);
-        if hash != saved_hash {
-            let name = if s.config_file.is_empty() {
-                "the embedded default"
-            } else {
-                &s.config_file
-            };
-            return Err(Error::new(format!(
-                "the state was computed with another scenario: {name} (with the state's \
-                 parameters) now has content hash {hash:08x}, the state's is {saved_hash:08x}"
-            )));
+        // The live run of the same setup was built from the scenario hashed in `built_from`;
+        // any other run is built aside from the state's scenario and taken only on success.
+        if same_setup && self.sim.is_some() {
+            same_scenario(&s.config_file, self.built_from, saved_hash)?;
         }
         match self.sim.as_mut().filter(|_| same_setup) {
             Some(sim) => sim.restore(run)?,
             None => {
+                let file = self.scenario_file(&s.config_file)?;
+                let sc = effective_scenario(
+                    file.as_ref().unwrap_or(&self.base),
+                    &s.overrides,
+                    s.bit_law,
+                )?;
+                let hash = scenario_hash(&sc);
+                same_scenario(&s.config_file, hash, saved_hash)?;
                 let mut sim = Simulation::from_scenario(&sc, &s.inputs)
                     .map_err(|e| Error::new(format!("restoring the state: {e}")))?;
                 sim.restore(run)?;

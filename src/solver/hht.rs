@@ -405,19 +405,25 @@ impl Hht {
     }
 
     /// Restores a saved state (of a model of the same size, [`Hht::check`]), refactoring its
-    /// matrix.
+    /// matrix. The saved matrix is factored before anything changes: if that fails, the current
+    /// matrix is factored again and the integrator stays as it was.
     pub fn restore(&mut self, saved: &HhtState) -> Result<(), StepError> {
         self.check(saved)?;
+        if let Some(m) = &saved.matrix {
+            let was_factored = self.lu.is_factored();
+            if let Err(e) = self.lu.factor(&m.values) {
+                if !(was_factored && self.lu.factor(&self.values).is_ok()) {
+                    self.lu_h = f64::NAN;
+                }
+                return Err(StepError::Linear(e));
+            }
+            self.values.copy_from_slice(&m.values);
+            self.mass.copy_from_slice(&m.mass);
+        }
         let sizes: [&[f64]; 5] = [&saved.q, &saved.v, &saved.a, &saved.inertia, &saved.forces];
         self.state.assign(saved.t, sizes);
         self.control = saved.control;
-        self.lu_h = f64::NAN;
-        if let Some(m) = &saved.matrix {
-            self.values.copy_from_slice(&m.values);
-            self.mass.copy_from_slice(&m.mass);
-            self.lu.factor(&self.values).map_err(StepError::Linear)?;
-            self.lu_h = m.h;
-        }
+        self.lu_h = saved.matrix.as_ref().map_or(f64::NAN, |m| m.h);
         Ok(())
     }
 

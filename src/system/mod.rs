@@ -347,9 +347,8 @@ impl Model {
         }
     }
 
-    /// Restores a saved state of a model built the same way. Everything is checked first: a
-    /// state that is refused changes nothing.
-    pub fn restore(&mut self, s: &ModelState) -> Result<(), Error> {
+    /// Whether a saved state fits this model: its coordinates, contact and drilling.
+    pub fn check(&self, s: &ModelState) -> Result<(), Error> {
         if s.damping_q.len() != self.damping_q.len() {
             return Err(Error::State(format!(
                 "saved state is of a model with {} coordinates, this one has {}",
@@ -357,7 +356,13 @@ impl Model {
                 self.damping_q.len()
             )));
         }
-        self.check_step(&s.step)?;
+        self.check_step(&s.step)
+    }
+
+    /// Restores a saved state of a model built the same way. Everything is checked first
+    /// ([`Model::check`]): a state that is refused changes nothing.
+    pub fn restore(&mut self, s: &ModelState) -> Result<(), Error> {
+        self.check(s)?;
         if self.damping_q != s.damping_q {
             self.freeze_damping(&s.damping_q);
         }

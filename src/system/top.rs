@@ -1,6 +1,7 @@
-//! The string's top boundary (docs/physics.md, "The top"; docs/drilling.md, "The feed"): the
-//! top node turned at the top-drive speed and fed along the hole axis there, and where the feed
-//! comes from: the block velocity input, or the autodriller's command when it feeds.
+//! The string's top boundary (docs/physics.md, "Equations of motion and the driven top";
+//! docs/drilling.md, "The feed"): the top node turned at the top-drive speed and fed along the
+//! hole axis there, and where the feed comes from: the block velocity input, or the
+//! autodriller's command when it feeds.
 
 use crate::feed::Autodriller;
 

@@ -1,4 +1,4 @@
-//! Benchmark of the serialized FMU state: its size, and the time of get + serialize and of
+//! Benchmark of the serialized FMU state: its size, and the time of get + size query + serialize (the size query alone is the one serialization) and of
 //! deserialize + set, through the same `Instance` calls the FMI exports make. The paper's string
 //! (the embedded default scenario) and the 750 m short string of the FMU tests, each after a few
 //! communication steps (so that the iteration matrix is in the state).
@@ -50,12 +50,14 @@ fn main() {
         let mut save = Vec::with_capacity(reps);
         let mut restore = Vec::with_capacity(reps);
         let (mut serialize, mut deserialize) = (Vec::new(), Vec::new());
+        let mut size_query = Vec::with_capacity(reps);
         for _ in 0..reps {
             let t0 = Instant::now();
             let state = inst.get_state().expect("state");
             let t1 = Instant::now();
             // As an importer does: the size query, then the serialization into its buffer.
             let size = Instance::serialize(&state).len();
+            size_query.push(t1.elapsed().as_secs_f64());
             let mut buffer = vec![0u8; size];
             buffer.copy_from_slice(Instance::serialize(&state));
             save.push(t0.elapsed().as_secs_f64());
@@ -69,11 +71,13 @@ fn main() {
         }
         let ms = |x: &mut Vec<f64>| median(x) * 1e3;
         println!(
-            "{label}: {} bytes; get+size+serialize {:.2} ms (size+serialize {:.2}), deserialize+set {:.2} ms \
-             (deserialize {:.2}); medians of {reps}",
+            "{label}: {} bytes; get+size+serialize {:.2} ms (size+serialize {:.2}, of which the size \
+             query, the one serialization, {:.2}), deserialize+set {:.2} ms (deserialize {:.2}); \
+             medians of {reps}",
             bytes.len(),
             ms(&mut save),
             ms(&mut serialize),
+            ms(&mut size_query),
             ms(&mut restore),
             ms(&mut deserialize),
         );

@@ -1,5 +1,6 @@
-//! Benchmark of the serialized FMU state: its size, and the time of get + size query + serialize (the size query alone is the one serialization) and of
-//! deserialize + set, through the same `Instance` calls the FMI exports make. The paper's string
+//! Benchmark of the serialized FMU state: its size, and the time of get + size query +
+//! serialize (the size query alone is the one serialization) and of deserialize + set, through
+//! the same `Instance` calls the FMI exports make. The paper's string
 //! (the embedded default scenario) and the 750 m short string of the FMU tests, each after a few
 //! communication steps (so that the iteration matrix is in the state).
 //!

@@ -104,6 +104,7 @@ fn detournay(rpm: f64, wob: f64, horizon: f64) {
         top_drive_speed: rpm * std::f64::consts::PI / 30.0,
         wob_setpoint: wob,
         block_velocity: 0.0,
+        autodriller: true,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).expect("start");
     let r = run(&mut sim, horizon, 1e-2, &|_| inputs);

@@ -211,7 +211,7 @@
     <!-- 58 --><ScalarVariable name="bit_law" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="bit-rock law: formation (Khulief's formation spring with a drillability law), detournay (depth-of-cut law), prescribed (the paper's formula as a force, for comparison)">
       <String start="formation"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="autodriller" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="true: an autodriller feeds the string to hold wob_setpoint from the surface WOB (hook load); false: block_velocity is the feed">
+    <!-- 59 --><ScalarVariable name="autodriller" valueReference="301" causality="input" variability="discrete" description="true: the autodriller feeds the string to hold wob_setpoint from the surface WOB (hook load less its zero, taken while the bit is off bottom); off bottom it lowers the string at max_block_velocity until the bit tags; false: block_velocity is the feed. May change between steps (engage, release)">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 60 --><ScalarVariable name="max_block_velocity" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="the autodriller's largest block velocity">

@@ -13,6 +13,7 @@
 use crate::Error;
 use crate::constants::{self as c, Constant};
 use crate::contact::ContactParams;
+use crate::friction::{FrictionLaw, Stick};
 use crate::solver::HhtParams;
 use crate::string::Material;
 use crate::well::{EllipseSearch, check_apart, check_station_order};
@@ -198,13 +199,24 @@ block!(
     }
 );
 block!(
-    /// Coulomb friction, smoothed with tanh(|v|/slip_velocity): the key `friction`.
+    /// Coulomb friction, smoothed with tanh(|v|/slip_velocity) or static and kinetic under the
+    /// stick law (docs/physics.md, "Static friction"): the key `friction`.
     FrictionEntry {
         /// Coulomb coefficient μ between pipe and wall (1); the parameter
         /// [`friction_coefficient`](c::FRICTION_COEFFICIENT).
         coefficient: f64 = c::FRICTION_COEFFICIENT.start,
         /// Slip velocity v_ε of the tanh regularization (m/s; a scenario key).
         slip_velocity: f64 = ContactParams::DEFAULT_SLIP_VELOCITY,
+        /// `"tanh"` (the paper's) or `"stick"` (static and kinetic friction) at wall and bit.
+        law: FrictionLaw = FrictionLaw::Tanh,
+        /// Under the stick law, μ_s/μ_k (1), at the wall and the bit.
+        static_ratio: f64 = Stick::DEFAULT_STATIC_RATIO,
+        /// Under the stick law, the elastic slip s_e (m) at which a stuck contact carries its
+        /// kinetic force; the bit's is s_e over its radius, in radians.
+        stick_distance: f64 = Stick::DEFAULT_DISTANCE,
+        /// Under the stick law, Karnopp's band (m/s): a contact sliding slower holds up to the
+        /// static force; the bit's is the band over its radius, in rad/s.
+        stick_velocity: f64 = Stick::DEFAULT_VELOCITY,
     }
 );
 block!(
@@ -307,9 +319,6 @@ block!(
     /// The feed at the top of the string and the stick-slip window (docs/drilling.md): the key
     /// `feed`.
     FeedEntry {
-        /// An autodriller holds the WOB setpoint; false: the block velocity input is the feed.
-        /// The parameter [`autodriller`](c::AUTODRILLER).
-        autodriller: bool = c::AUTODRILLER.start != 0.0,
         /// The autodriller's largest block velocity (m/s); the parameter
         /// [`max_block_velocity`](c::MAX_BLOCK_VELOCITY).
         max_block_velocity: f64 = c::MAX_BLOCK_VELOCITY.start,
@@ -470,7 +479,6 @@ model_constants! {
     "bit.wear_friction" => WEAR_FRICTION: bit.wear_friction;
     "bit.bit_geometry" => BIT_GEOMETRY: bit.bit_geometry;
     "bit.blades" => BLADES: bit.blades;
-    "feed.autodriller" => AUTODRILLER: feed.autodriller;
     "feed.max_block_velocity" => MAX_BLOCK_VELOCITY: feed.max_block_velocity;
     "feed.ssi_window" => SSI_WINDOW: feed.ssi_window;
     "solver.internal_step" => INTERNAL_STEP: solver.internal_step;
@@ -694,6 +702,27 @@ impl Scenario {
             0.0,
             false,
             10.0,
+        )?;
+        check(
+            "friction.static_ratio",
+            self.friction.static_ratio,
+            1.0,
+            true,
+            10.0,
+        )?;
+        check(
+            "friction.stick_distance",
+            self.friction.stick_distance,
+            0.0,
+            false,
+            1.0,
+        )?;
+        check(
+            "friction.stick_velocity",
+            self.friction.stick_velocity,
+            0.0,
+            true,
+            1.0,
         )?;
         check("solver.tolerance", self.solver.tolerance, 0.0, false, 1e-1)?;
         let m = &self.mesh;

@@ -1,6 +1,7 @@
 //! Pipe–wall contact at points along the elements: Hertz force with damping, tanh-smoothed
-//! Coulomb friction and its torque about the pipe axis (docs/physics.md, "Contact with the wall";
-//! the paper's Eqs. 16–18, 29–35).
+//! Coulomb friction or the stick law's static and kinetic friction, and its torque about the
+//! pipe axis (docs/physics.md, "Contact with the wall" and "Static friction"; the paper's
+//! Eqs. 16–18, 29–35).
 //!
 //! The hole cross-section under each contact point (its measured depth, path frame and shape) is
 //! tracked at the start of every step and held during the step's Newton iteration, so the force
@@ -11,6 +12,7 @@
 use crate::Error;
 use crate::autodiff::{Dual, Real, dot};
 use crate::beam::{ELEMENT_DOFS, ElementMatrix, ElementVector, MaterialPoint};
+use crate::friction::Stick;
 use crate::string::DrillString;
 use crate::well::{EllipseSearch, Hole, Shape, Vec3, WellPath};
 
@@ -88,6 +90,95 @@ pub struct ContactMemory {
     /// Each point's largest normal force (N), friction force (N) and penetration (m).
     #[serde(with = "crate::packed_floats::arrays")]
     pub maxima: Vec<[f64; 3]>,
+    /// Under the stick law, each point's [`StickPoint`] as its 12 numbers; else empty.
+    #[serde(with = "crate::packed_floats::arrays")]
+    pub stick: Vec<[f64; 12]>,
+}
+
+/// A contact point's memory under the stick law: its centre and angle at the last committed
+/// step, and per wall it touches its elastic slip ζ (units of the stick distance) and whether it
+/// sticks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct StickPoint {
+    centre: [f64; 3],
+    angle: f64,
+    slip: [[f64; 3]; 2],
+    stuck: [bool; 2],
+}
+
+impl Default for StickPoint {
+    /// Out of contact: no slip, and a new contact starts stuck.
+    fn default() -> Self {
+        StickPoint {
+            centre: [0.0; 3],
+            angle: 0.0,
+            slip: [[0.0; 3]; 2],
+            stuck: [true; 2],
+        }
+    }
+}
+
+impl StickPoint {
+    fn to_array(self) -> [f64; 12] {
+        let [a, b] = self.slip;
+        let flag = |s: bool| if s { 1.0 } else { 0.0 };
+        let c = self.centre;
+        [
+            c[0],
+            c[1],
+            c[2],
+            self.angle,
+            a[0],
+            a[1],
+            a[2],
+            b[0],
+            b[1],
+            b[2],
+            flag(self.stuck[0]),
+            flag(self.stuck[1]),
+        ]
+    }
+
+    fn from_array(x: &[f64; 12]) -> Self {
+        StickPoint {
+            centre: [x[0], x[1], x[2]],
+            angle: x[3],
+            slip: [[x[4], x[5], x[6]], [x[7], x[8], x[9]]],
+            stuck: [x[10] != 0.0, x[11] != 0.0],
+        }
+    }
+
+    /// The trial elastic slip at wall `w` for the centre and angle moved by `d_centre` and
+    /// `d_angle` since the last step: ζ_n + (Δr + r_p Δθ T × n)/s_e, in the plane normal to n;
+    /// `frame` is (n, T × n).
+    fn trial<S: Real>(
+        &self,
+        w: usize,
+        d_centre: [S; 3],
+        d_angle: S,
+        (n, txn): (&[S; 3], &[S; 3]),
+        rp: f64,
+        distance: f64,
+    ) -> [S; 3] {
+        let inv = S::cst(1.0 / distance);
+        let z: [S; 3] = std::array::from_fn(|i| {
+            S::cst(self.slip[w][i]) + (d_centre[i] + txn[i] * d_angle * S::cst(rp)) * inv
+        });
+        let zn = dot(&z, n);
+        std::array::from_fn(|i| z[i] - n[i] * zn)
+    }
+}
+
+/// What the stick memory needs of one wall a point touches: the slip velocity, the motion
+/// since the last step, the wall's normal n and T × n, the pipe radius and the last memory.
+struct StickFrame {
+    slip: [f64; 3],
+    d_centre: [f64; 3],
+    d_angle: f64,
+    n: [f64; 3],
+    txn: [f64; 3],
+    rp: f64,
+    last: StickPoint,
 }
 
 /// A contact point: where on its element, and the hole geometry under it for this step.
@@ -127,6 +218,8 @@ pub struct WallContact {
     states: Vec<ContactState>,
     /// Per point, the largest normal force, friction force and penetration recorded so far.
     maxima: Vec<[f64; 3]>,
+    /// The stick law's constants and each point's memory; None: the tanh-smoothed law.
+    stick: Option<(Stick, Vec<StickPoint>)>,
 }
 
 impl WallContact {
@@ -163,6 +256,110 @@ impl WallContact {
             points,
             element_points,
             states,
+            stick: None,
+        }
+    }
+
+    /// Puts the contact under the stick law instead of the tanh-smoothed one (its memory is
+    /// filled by [`WallContact::start_stick`]).
+    pub fn use_stick(&mut self, stick: Stick) {
+        self.stick = Some((stick, vec![StickPoint::default(); self.points.len()]));
+    }
+
+    /// Starts the stick law's memory at the start state (q, q̇), its geometry tracked: each
+    /// touching point with the slip the tanh-smoothed law had there, so that the friction at
+    /// the start is the one the start's statics balanced; sliding where the point slides
+    /// faster than the slip velocity v_ε.
+    pub fn start_stick(&mut self, string: &DrillString, q: &[f64], v: &[f64]) {
+        let eps = self.params.slip_velocity;
+        let Some(stick) = self.stick.as_ref().map(|s| s.0) else {
+            return;
+        };
+        self.visit_sticks(string, q, v, |m, w, f| {
+            let size = dot(&f.slip, &f.slip).sqrt();
+            if size > 0.0 {
+                let g = (size / eps).tanh() / size;
+                m.slip[w] = f.slip.map(|x| x * g);
+            }
+            m.stuck[w] = stick.holds(false, size);
+        });
+    }
+
+    /// Advances the stick law's memory to the committed state (q, q̇) (after a step).
+    pub fn commit_stick(&mut self, string: &DrillString, q: &[f64], v: &[f64]) {
+        let Some(stick) = self.stick.as_ref().map(|s| s.0) else {
+            return;
+        };
+        self.visit_sticks(string, q, v, |m, w, f| {
+            let trial = f.last.trial(
+                w,
+                f.d_centre,
+                f.d_angle,
+                (&f.n, &f.txn),
+                f.rp,
+                stick.distance,
+            );
+            let speed = dot(&f.slip, &f.slip).sqrt();
+            let (sign, stuck) = stick.sign(trial, stick.holds(f.last.stuck[w], speed));
+            m.slip[w] = sign;
+            m.stuck[w] = stuck;
+        });
+    }
+
+    /// Calls `f` for every wall each point touches at (q, q̇) with what the stick memory needs,
+    /// the point's new memory (centre and angle set, no slip, stuck) to fill.
+    fn visit_sticks(
+        &mut self,
+        string: &DrillString,
+        q: &[f64],
+        v: &[f64],
+        mut f: impl FnMut(&mut StickPoint, usize, &StickFrame),
+    ) {
+        let Some((_, memory)) = self.stick.as_mut() else {
+            return;
+        };
+        let search = self.params.ellipse_search;
+        for (e, range) in self.element_points.iter().enumerate() {
+            let rp = string.elements[e].props.outer_radius;
+            let qe = string.gather(e, q);
+            let ve = string.gather(e, v);
+            for (p, m) in self.points[range.clone()]
+                .iter()
+                .zip(&mut memory[range.clone()])
+            {
+                let last = *m;
+                let centre = p.at.centre(&qe);
+                let angle = p.at.angle(&qe);
+                *m = StickPoint {
+                    centre,
+                    angle,
+                    ..StickPoint::default()
+                };
+                let Some(sec) = &p.section else { continue };
+                let d = Vec3::from(centre) - sec.origin;
+                let (gap, second) = sec
+                    .shape
+                    .gaps_by(search, [d.dot(&sec.e1), d.dot(&sec.e2)], rp);
+                for (w, g) in std::iter::once(gap).chain(second).enumerate() {
+                    if g.penetration <= 0.0 {
+                        continue;
+                    }
+                    let n3 = sec.e1 * g.normal[0] + sec.e2 * g.normal[1];
+                    let n = [n3.x, n3.y, n3.z];
+                    let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
+                    let txn = cross(&axis, &n);
+                    let frame = StickFrame {
+                        slip: slip_velocity(&n, &p.at.centre(&ve), p.at.angle(&ve), &txn, rp),
+                        d_centre: std::array::from_fn(|i| centre[i] - last.centre[i]),
+                        d_angle: angle - last.angle,
+                        n,
+                        txn,
+                        rp,
+                        last,
+                    };
+                    f(m, w, &frame);
+                }
+            }
         }
     }
 
@@ -212,6 +409,10 @@ impl WallContact {
         );
         m.maxima.clear();
         m.maxima.extend_from_slice(&self.maxima);
+        m.stick.clear();
+        if let Some((_, memory)) = &self.stick {
+            m.stick.extend(memory.iter().map(|p| p.to_array()));
+        }
     }
 
     /// Whether `m` is a memory of this contact's points.
@@ -221,6 +422,13 @@ impl WallContact {
             return Err(Error::State(format!(
                 "saved contact has {} points, the model {n}",
                 m.md.len()
+            )));
+        }
+        let sticks = self.stick.as_ref().map_or(0, |s| s.1.len());
+        if m.stick.len() != sticks {
+            return Err(Error::State(format!(
+                "saved contact has stick memory for {} points, the model {sticks} (friction.law)",
+                m.stick.len()
             )));
         }
         if !m.md.iter().all(|x| x.is_finite()) {
@@ -250,6 +458,11 @@ impl WallContact {
             };
         }
         self.maxima.copy_from_slice(&m.maxima);
+        if let Some((_, memory)) = self.stick.as_mut() {
+            for (p, a) in memory.iter_mut().zip(&m.stick) {
+                *p = StickPoint::from_array(a);
+            }
+        }
     }
 
     /// Tracks each point's measured depth and the hole section under it (start of a step): a
@@ -286,11 +499,15 @@ impl WallContact {
         for (e, range) in self.element_points.iter().enumerate() {
             let points = &self.points[range.clone()];
             let states = &mut self.states[range.clone()];
+            let sticks = self
+                .stick
+                .as_ref()
+                .map(|(law, memory)| (law, &memory[range.clone()]));
             let rp = string.elements[e].props.outer_radius;
             let qe = string.gather(e, q);
             let mut ve = None;
             let mut fe = [0.0; ELEMENT_DOFS];
-            for (p, state) in points.iter().zip(states) {
+            for (i, (p, state)) in points.iter().zip(states).enumerate() {
                 *state = ContactState {
                     md: p.md,
                     ..ContactState::default()
@@ -304,17 +521,26 @@ impl WallContact {
                     continue;
                 }
                 let ve = ve.get_or_insert_with(|| string.gather(e, v));
-                for g in std::iter::once(gap).chain(second) {
+                for (w, g) in std::iter::once(gap).chain(second).enumerate() {
                     let jac = tangent
                         .as_ref()
                         .zip(k.as_mut())
                         .map(|((_, c_vel, c_pos), k)| (*c_vel, *c_pos, k));
+                    let at = PointAt {
+                        p,
+                        sec,
+                        gap: &g,
+                        qe: &qe,
+                        ve,
+                        rp,
+                        stick: sticks.map(|(law, memory)| (law, &memory[i], w)),
+                    };
                     let Some(PointLoad {
                         force,
                         torque,
                         normal,
                         friction,
-                    }) = wall_load::<DUAL>(p, sec, &g, ve, rp, &par, jac)
+                    }) = wall_load::<DUAL>(&at, &par, jac)
                     else {
                         continue;
                     };
@@ -342,27 +568,54 @@ struct PointLoad {
     friction: f64,
 }
 
+/// A contact point touching one wall: its section and gap, its element's coordinates and
+/// velocities, the pipe radius and, under the stick law, the law, the point's memory and which
+/// wall.
+struct PointAt<'a> {
+    p: &'a Point,
+    sec: &'a Section,
+    gap: &'a crate::well::WallGap,
+    qe: &'a ElementVector,
+    ve: &'a ElementVector,
+    rp: f64,
+    stick: Option<(&'a Stick, &'a StickPoint, usize)>,
+}
+
 /// The load of one wall contact on a point; −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) into the matrix if
 /// `jacobian` gives (c_vel, c_pos, matrix). Dual numbers only when a Jacobian (or `DUAL`) is
 /// asked; the matrix is kept out of the returned load, which is copied per contact.
 fn wall_load<const DUAL: bool>(
-    p: &Point,
-    sec: &Section,
-    gap: &crate::well::WallGap,
-    ve: &ElementVector,
-    rp: f64,
+    at: &PointAt<'_>,
     par: &ContactParams,
     jacobian: Option<(f64, f64, &mut ElementMatrix)>,
 ) -> Option<PointLoad> {
+    let (p, sec, gap, rp) = (at.p, at.sec, at.gap, at.rp);
     let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
-    let vel = p.at.centre(ve);
-    let spin = p.at.angle(ve);
+    let vel = p.at.centre(at.ve);
+    let spin = p.at.angle(at.ve);
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
+    let n = [n3.x, n3.y, n3.z];
+    // The stick law's motion since the last step (the centre's and the angle's), and whether
+    // the point holds up to the static force.
+    let holds = at.stick.is_some_and(|(law, m, w)| {
+        let slip = slip_velocity(&n, &vel, spin, &cross(&axis, &n), rp);
+        law.holds(m.stuck[w], dot(&slip, &slip).sqrt())
+    });
+    let (moved, turned) = at.stick.map_or(([0.0; 3], 0.0), |(_, m, _)| {
+        let c = p.at.centre(at.qe);
+        (
+            std::array::from_fn(|i| c[i] - m.centre[i]),
+            p.at.angle(at.qe) - m.angle,
+        )
+    });
     if jacobian.is_none() && !DUAL {
-        let n = [n3.x, n3.y, n3.z];
+        let stick = at.stick.map(|(law, m, w)| {
+            let trial = m.trial(w, moved, turned, (&n, &cross(&axis, &n)), rp, law.distance);
+            (law, trial, holds)
+        });
         let (force, torque, [normal, friction]) =
-            contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par)?;
+            contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par, stick)?;
         return Some(PointLoad {
             force,
             torque,
@@ -370,16 +623,37 @@ fn wall_load<const DUAL: bool>(
             friction,
         });
     }
-    // Inputs (r, ṙ, θ̇) as duals: δ and n carry their first derivatives in r.
-    let x: [Dual<f64, 7>; 7] =
-        crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin]);
+    // Inputs (r, ṙ, θ̇, θ) as duals: δ and n carry their first derivatives in r.
+    let x: [Dual<f64, 8>; 8] =
+        crate::autodiff::seed1(&[0.0, 0.0, 0.0, vel[0], vel[1], vel[2], spin, 0.0]);
     let du = [x[0], x[1], x[2]];
     let delta = Dual::cst(gap.penetration) + lin3(&du, &n3);
-    let normal: [Dual<f64, 7>; 3] = std::array::from_fn(|i| {
+    let normal: [Dual<f64, 8>; 3] = std::array::from_fn(|i| {
         Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
     });
-    let (force, torque, [normal_size, friction]) =
-        contact_load(delta, &normal, &[x[3], x[4], x[5]], x[6], &axis, rp, par)?;
+    let stick = at.stick.map(|(law, m, w)| {
+        let txn = cross(&axis.map(Dual::cst), &normal);
+        let d_centre = std::array::from_fn(|i| Dual::cst(moved[i]) + du[i]);
+        let trial = m.trial(
+            w,
+            d_centre,
+            Dual::cst(turned) + x[7],
+            (&normal, &txn),
+            rp,
+            law.distance,
+        );
+        (law, trial, holds)
+    });
+    let (force, torque, [normal_size, friction]) = contact_load(
+        delta,
+        &normal,
+        &[x[3], x[4], x[5]],
+        x[6],
+        &axis,
+        rp,
+        par,
+        stick,
+    )?;
     if let Some((c_vel, c_pos, k)) = jacobian {
         load_jacobian(p, &force, &torque, c_vel, c_pos, k);
     }
@@ -409,17 +683,17 @@ fn locate(p: &mut Point, hole: &Hole, path: &WellPath) {
     });
 }
 
-/// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇),
-/// written over `k`.
+/// −(c_pos ∂Q/∂q + c_vel ∂Q/∂q̇) for Q = Sᵀ F + S_θᵀ T_c from the dual force (inputs r, ṙ, θ̇,
+/// θ), written over `k`.
 fn load_jacobian(
     p: &Point,
-    force: &[Dual<f64, 7>; 3],
-    torque: &Dual<f64, 7>,
+    force: &[Dual<f64, 8>; 3],
+    torque: &Dual<f64, 8>,
     c_vel: f64,
     c_pos: f64,
     k: &mut ElementMatrix,
 ) {
-    // Rows: the 3 force components and the torque; columns: ∂/∂(r, ṙ, θ̇).
+    // Rows: the 3 force components and the torque; columns: ∂/∂(r, ṙ, θ̇, θ).
     let row = |i: usize| if i < 3 { force[i].eps } else { torque.eps };
     k.fill(0.0);
     for a in 0..ELEMENT_DOFS {
@@ -431,11 +705,11 @@ fn load_jacobian(
             let Some((j, wb)) = p.at.weight(b) else {
                 continue;
             };
-            // Column b is a position slot (j < 3) feeding r and ṙ, or a θ slot feeding θ̇.
+            // Column b is a position slot (j < 3) feeding r and ṙ, or a θ slot feeding θ̇ and θ.
             let d = if j < 3 {
                 c_pos * g[j] + c_vel * g[3 + j]
             } else {
-                c_vel * g[6]
+                c_vel * g[6] + c_pos * g[7]
             };
             k[(a, b)] = -wa * wb * d;
         }
@@ -443,15 +717,33 @@ fn load_jacobian(
 }
 
 /// Σ du_i c_i: a linear form in the position duals.
-fn lin3(du: &[Dual<f64, 7>; 3], c: &Vec3) -> Dual<f64, 7> {
+fn lin3(du: &[Dual<f64, 8>; 3], c: &Vec3) -> Dual<f64, 8> {
     du[0] * Dual::cst(c.x) + du[1] * Dual::cst(c.y) + du[2] * Dual::cst(c.z)
 }
 
+/// a × b.
+fn cross<S: Real>(a: &[S; 3], b: &[S; 3]) -> [S; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n) (docs/physics.md, "Contact with
+/// the wall").
+fn slip_velocity<S: Real>(n: &[S; 3], vel: &[S; 3], spin: S, txn: &[S; 3], rp: f64) -> [S; 3] {
+    let ddot = dot(n, vel);
+    std::array::from_fn(|i| vel[i] - n[i] * ddot + txn[i] * spin * S::cst(rp))
+}
+
 /// The wall's force on the pipe centre and its torque about the pipe axis (docs/physics.md,
-/// "Contact with the wall"):
-/// F_n = k δ^e + (c + c_HC δ^e) δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε) v_s/|v_s| with
-/// the contact point's slip v_s = ṙ − n (n·ṙ) + θ̇ r_p (T × n); torque r_p (n × F_f)·T. Also
-/// the magnitudes F_n and |F_f| = μ F_n tanh(|v_s|/v_ε).
+/// "Contact with the wall" and "Static friction"):
+/// F_n = k δ^e + (c + c_HC δ^e) δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε)
+/// v_s/|v_s| with the contact point's slip v_s ([`slip_velocity`]), or under the stick law
+/// −μ F_n ζ with ζ the return-mapped trial slip `stick` gives (law, trial, holds); torque
+/// r_p (n × F_f)·T. Also the magnitudes F_n and |F_f|.
+#[allow(clippy::too_many_arguments)]
 pub fn contact_load<S: Real>(
     delta: S,
     n: &[S; 3],
@@ -460,33 +752,36 @@ pub fn contact_load<S: Real>(
     axis: &[f64; 3],
     rp: f64,
     p: &ContactParams,
+    stick: Option<(&Stick, [S; 3], bool)>,
 ) -> Option<([S; 3], S, [f64; 2])> {
     let ddot = dot(n, vel);
     let normal = normal_force(delta, ddot, p);
     if normal.value() <= 0.0 {
         return None;
     }
-    let t = axis.map(S::cst);
-    let txn = [
-        t[1] * n[2] - t[2] * n[1],
-        t[2] * n[0] - t[0] * n[2],
-        t[0] * n[1] - t[1] * n[0],
-    ];
-    let slip: [S; 3] = std::array::from_fn(|i| vel[i] - n[i] * ddot + txn[i] * spin * S::cst(rp));
-    let x2 = dot(&slip, &slip);
-    let eps = p.slip_velocity;
-    // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
-    let x = x2.sqrt();
-    let g = if x2.value() < (1e-4 * eps).powi(2) {
-        (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
-    } else {
-        (x / S::cst(eps)).tanh() / x
+    let txn = cross(&axis.map(S::cst), n);
+    let scale = -S::cst(p.friction) * normal;
+    let sign: [S; 3] = match stick {
+        Some((law, trial, holds)) => law.sign(trial, holds).0,
+        None => {
+            let slip = slip_velocity(n, vel, spin, &txn, rp);
+            let x2 = dot(&slip, &slip);
+            let eps = p.slip_velocity;
+            // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
+            let g = if x2.value() < (1e-4 * eps).powi(2) {
+                (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
+            } else {
+                let x = x2.sqrt();
+                (x / S::cst(eps)).tanh() / x
+            };
+            slip.map(|v| v * g)
+        }
     };
-    let scale = -S::cst(p.friction) * normal * g;
-    let friction: [S; 3] = slip.map(|v| v * scale);
+    let friction: [S; 3] = sign.map(|z| z * scale);
     let force = std::array::from_fn(|i| friction[i] - n[i] * normal);
     let torque = S::cst(rp) * dot(&friction, &txn);
-    let sizes = [normal.value(), -(scale * x).value()];
+    let size = sign.iter().map(|z| z.value().powi(2)).sum::<f64>().sqrt();
+    let sizes = [normal.value(), p.friction * normal.value() * size];
     Some((force, torque, sizes))
 }
 

@@ -3,8 +3,9 @@
 //! inside Newton and advances the rest once per committed step.
 
 use crate::Error;
-use crate::bit::{BitLaw, BitLoad, BitState, Cut, Feed, Steady};
+use crate::bit::{BitLaw, BitLoad, BitState, BitStick, Cut, Feed, Steady};
 use crate::feed::Autodriller;
+use crate::friction::Stick;
 use crate::indicators::{SpeedWindow, mechanical_specific_energy};
 
 /// Default length of the stick-slip window (s), as Simulator4nDOF (the FMI parameter
@@ -24,6 +25,9 @@ pub struct Drilling {
     pub steady: Option<Steady>,
     /// Length of the stick-slip window (s).
     pub ssi_window: f64,
+    /// The stick law's constants at the bit, its stick distance an angle (rad); None: the bit
+    /// law's own tanh of the spin.
+    pub stick: Option<Stick>,
 }
 
 /// What the drilling process carries from step to step (part of the FMU state).
@@ -38,6 +42,8 @@ pub struct DrillingState {
     pub autodriller: Option<Autodriller>,
     /// The bit speed over the stick-slip window.
     pub speed: SpeedWindow,
+    /// Under the stick law, the bit's memory.
+    pub stick: Option<BitStick>,
 }
 
 impl DrillingState {
@@ -47,6 +53,7 @@ impl DrillingState {
         self.load = o.load;
         self.autodriller = o.autodriller;
         self.speed.copy_from(&o.speed);
+        self.stick = o.stick;
     }
 
     /// Checks a saved state's layout and numbers against this one's.
@@ -56,6 +63,11 @@ impl DrillingState {
         if saved.autodriller.is_some() != self.autodriller.is_some() {
             return Err(Error::State(
                 "saved state: the autodriller setting differs".into(),
+            ));
+        }
+        if saved.stick.is_some() != self.stick.is_some() {
+            return Err(Error::State(
+                "saved state: the friction law differs (friction.law)".into(),
             ));
         }
         Ok(())
@@ -91,21 +103,26 @@ impl Drilling {
                 load: BitLoad::default(),
                 autodriller: None,
                 speed: SpeedWindow::steady(DEFAULT_SSI_WINDOW, 0.0),
+                stick: None,
             },
             steady: None,
             ssi_window: DEFAULT_SSI_WINDOW,
+            stick: None,
         }
     }
 
-    /// Steady drilling at the inputs: at the WOB setpoint under the autodriller, else at the
-    /// block velocity (or, for a law that cannot drill at a rate, a force law, at the other).
+    /// Steady drilling at the inputs: at the WOB setpoint under the autodriller if `engaged`,
+    /// else at the block velocity (or, for a law that cannot drill at a rate, a force law, at
+    /// the other).
     pub fn steady_at(
         &mut self,
         spin: f64,
         wob_setpoint: f64,
         block_velocity: f64,
+        engaged: bool,
     ) -> Result<Steady, Error> {
-        if self.state.autodriller.is_none() && block_velocity < 0.0 {
+        let engaged = engaged && self.state.autodriller.is_some();
+        if !engaged && block_velocity < 0.0 {
             return Err(Error::Start(format!(
                 "no steady drilling at block_velocity {block_velocity} m/s: the steady start \
                  drills, so the block must feed down (block_velocity >= 0); pick up after the \
@@ -113,9 +130,10 @@ impl Drilling {
             )));
         }
         let law = &self.law;
-        let wanted = match self.state.autodriller {
-            Some(_) => Feed::Wob(wob_setpoint),
-            None => Feed::Rop(block_velocity),
+        let wanted = if engaged {
+            Feed::Wob(wob_setpoint)
+        } else {
+            Feed::Rop(block_velocity)
         };
         let steady = law
             .steady(wanted, spin, wob_setpoint)
@@ -138,19 +156,45 @@ impl Drilling {
         let st = &mut self.state;
         st.cut = Cut::steady(t0, s.angle, bottom, steady.depth, s.spin);
         st.speed = SpeedWindow::steady(self.ssi_window, s.spin);
-        st.load = self.law.load(&st.cut, s);
+        // Under the stick law a turning bit starts sliding, a bit at rest stuck.
+        st.stick = self.stick.map(|_| BitStick {
+            angle: s.angle,
+            slip: if s.spin == 0.0 { 0.0 } else { s.spin.signum() },
+            stuck: s.spin == 0.0,
+        });
+        let s = BitState {
+            stick: self.stick.zip(st.stick),
+            ..*s
+        };
+        st.load = self.law.load(&st.cut, &s);
     }
 
     /// After a committed step of length h ending at t in state s: the bottom advances, the
-    /// speed window and the autodriller (if it feeds) take their samples.
-    pub fn end_step(&mut self, t: f64, h: f64, s: &BitState, hook_load: f64) {
+    /// speed window and the autodriller take their samples (`released`: the feed in effect
+    /// while the autodriller is released).
+    pub fn end_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        s: &BitState,
+        hook_load: f64,
+        released: Option<f64>,
+    ) {
         let st = &mut self.state;
         st.load = self.law.load(&st.cut, s);
         let bottom = self.law.bottom_after(&st.cut, h, s, &st.load);
         st.cut.commit(t, s.angle, bottom);
         st.speed.push(h, s.spin);
+        if let Some((slip, stuck)) = s.stick_slip() {
+            st.stick = Some(BitStick {
+                angle: s.angle,
+                slip,
+                stuck,
+            });
+        }
+        let off_bottom = st.load.wob <= 0.0;
         if let Some(a) = st.autodriller.as_mut() {
-            a.update(h, hook_load, s.wob_setpoint);
+            a.update(h, hook_load, s.wob_setpoint, off_bottom, released);
         }
     }
 

@@ -10,6 +10,8 @@ const CROSSOVER: f64 = 0.15;
 const INTEGRAL_TIMES: f64 = 4.0;
 /// Time constant of the hook-load filter (s), as the rig's load cell signal is smoothed.
 const FILTER_TIME: f64 = 1.0;
+/// A block slower than this (m/s) is still: off bottom, the hook load is then the zero.
+const STILL: f64 = 1e-4;
 
 /// The autodriller's settings and state.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -62,8 +64,33 @@ impl Autodriller {
 
     /// One control step of length h with the hook load measured now: the block velocity.
     /// The integral stops while the command is saturated and the error would push it further.
-    pub fn update(&mut self, h: f64, hook_load: f64, setpoint: f64) -> f64 {
+    /// While the bit is `off_bottom` with the block still the zero follows the filtered hook
+    /// load, as a driller zeroes the WOB indicator rotating off bottom; an engaged autodriller lowers the string at its
+    /// largest velocity until the bit tags. Released (`released` the feed in
+    /// effect), the command follows that feed, so that engaging again is bumpless.
+    pub fn update(
+        &mut self,
+        h: f64,
+        hook_load: f64,
+        setpoint: f64,
+        off_bottom: bool,
+        released: Option<f64>,
+    ) -> f64 {
         self.hook_load += (1.0 - (-h / FILTER_TIME).exp()) * (hook_load - self.hook_load);
+        let feed = released.unwrap_or(self.velocity);
+        if off_bottom && feed.abs() < STILL {
+            self.off_bottom_hook_load = self.hook_load;
+        }
+        if let Some(feed) = released {
+            self.integral = feed.clamp(0.0, self.max_velocity);
+            self.velocity = self.integral;
+            return self.velocity;
+        }
+        if off_bottom {
+            // Tagging bottom is the autodriller's first job; its loop starts at the tag.
+            self.velocity = self.max_velocity;
+            return self.velocity;
+        }
         let error = setpoint - self.surface_wob();
         let raw = self.integral + self.gain * error;
         self.velocity = raw.clamp(0.0, self.max_velocity);
@@ -90,7 +117,7 @@ mod tests {
         ad.start(weight - wob, wob, c * wob);
         let h = 1e-2;
         for _ in 0..(200.0 / h) as usize {
-            let v = ad.update(h, weight - wob, 1.5e5);
+            let v = ad.update(h, weight - wob, 1.5e5, false, None);
             wob += h * k * (v - c * wob);
         }
         assert!((wob - 1.5e5).abs() < 1e-3 * 1.5e5, "{wob}");

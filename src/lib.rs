@@ -17,6 +17,7 @@ pub mod contact;
 pub mod drilling;
 pub mod error;
 pub mod feed;
+pub mod friction;
 pub mod imbalance;
 pub mod indicators;
 pub mod lanes;

@@ -4,8 +4,9 @@
 
 mod common;
 use common::*;
-use drillstring::bit::{BitLaw, Cut, DetournayBit, FormationBit, PaperBit};
+use drillstring::bit::{BitLaw, BitStick, Cut, DetournayBit, FormationBit, PaperBit};
 use drillstring::contact::ContactParams;
+use drillstring::friction::Stick;
 use drillstring::solver::{Dynamics, Tangent, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{Model, StringParams};
@@ -148,7 +149,31 @@ fn paper_ellipse_search_jacobian_matches_finite_differences() {
     contact_and_bit_jacobian(Box::new(FormationBit::new(PaperBit::default())), paper);
 }
 
+/// Under the stick law, with the memories a step back: some wall points and the bit stuck in
+/// their elastic range (the slip's slope 1/s_e), the others sliding.
+#[test]
+fn stick_law_jacobian_matches_finite_differences() {
+    let stick = Stick {
+        static_ratio: 1.3,
+        distance: 1e-3,
+        velocity: 5e-3,
+    };
+    contact_and_bit_jacobian_with(
+        Box::new(FormationBit::new(PaperBit::default())),
+        ContactParams::default(),
+        Some(stick),
+    );
+}
+
 fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
+    contact_and_bit_jacobian_with(law, contact, None);
+}
+
+fn contact_and_bit_jacobian_with(
+    law: Box<dyn BitLaw>,
+    contact: ContactParams,
+    stick: Option<Stick>,
+) {
     let path = straight_path(10.0, 40.0);
     let sections = [
         tube(0.1492, 0.1274, 40.0, Some(36.9)),
@@ -181,6 +206,9 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
     let mut full = Model::new(mesh(), &path, StringParams::default())
         .with_contact(hole, contact)
         .with_bit(law, 1e5);
+    if let Some(stick) = stick {
+        full = full.with_stick(stick);
+    }
     let mut q = mesh().reference_coordinates(&path);
     let n = q.len();
     for i in 1..full.string().nodes() {
@@ -196,14 +224,6 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
     // formation law is in its spring range, the depth-of-cut law cutting.
     let b = full.bit_node();
     let bit = Vec3::new(q[b], q[b + 1], q[b + 2]);
-    let mut state = full.save();
-    state.bit_angle0 = q[b + 3];
-    state.starts = [[q[0], q[1], q[2]], [bit.x, bit.y, bit.z]];
-    state.start_md = 0.0;
-    state.step.drilling.as_mut().unwrap().cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
-    full.restore(&state).unwrap();
-    full.begin_step(&q);
-    bare.begin_step(&q);
     let v: Vec<f64> = (0..n)
         .map(|k| {
             if k % 7 == 3 {
@@ -213,6 +233,34 @@ fn contact_and_bit_jacobian(law: Box<dyn BitLaw>, contact: ContactParams) {
             }
         })
         .collect();
+    if stick.is_some() {
+        // The memories at a state a step back: the points moved 0.2–0.9 mm since.
+        let back: Vec<f64> = (0..n)
+            .map(|k| match k % 7 {
+                3 => q[k] - 0.004 * (k % 5) as f64,
+                0..3 => q[k] - 2e-4 * (k as f64 * 0.9).cos(),
+                _ => q[k],
+            })
+            .collect();
+        full.start_at(&back, &v);
+    }
+    let mut state = full.save();
+    state.bit_angle0 = q[b + 3];
+    state.starts = [[q[0], q[1], q[2]], [bit.x, bit.y, bit.z]];
+    state.start_md = 0.0;
+    let drilling = state.step.drilling.as_mut().unwrap();
+    drilling.cut = Cut::steady(0.0, 0.0, -0.002, 0.005, 5.0);
+    if let Some(s) = drilling.stick.as_mut() {
+        // The bit stuck, 0.3 of its stick angle from the anchor.
+        *s = BitStick {
+            angle: -0.3 * stick.map_or(0.0, |s| s.distance) / full.bit_radius(),
+            slip: 0.0,
+            stuck: true,
+        };
+    }
+    full.restore(&state).unwrap();
+    full.begin_step(&q);
+    bare.begin_step(&q);
     let a = vec![0.0; n];
     let w = 0.7;
     let pattern = full.pattern().clone();

@@ -45,6 +45,7 @@ fn torque_and_drag_match_the_soft_string_model() {
         top_drive_speed: 2.0 * std::f64::consts::PI,
         wob_setpoint: 50e3,
         block_velocity: 0.0035,
+        autodriller: false,
     };
     let bit = PaperBit {
         kf: 0.0,
@@ -132,6 +133,7 @@ fn stick_slip_at_low_speed_and_not_at_high_speed() {
             top_drive_speed: rpm * std::f64::consts::PI / 30.0,
             wob_setpoint: 50e3,
             block_velocity: 0.0,
+            autodriller: true,
         };
         let string = mesh();
         let q = string.reference_coordinates(&path);

@@ -15,12 +15,20 @@ const SHORT: &str = concat!(
     "/tests/python/data/short_string.json"
 );
 
-/// The short string fed by the block (no autodriller), without the bottom's undulation.
+/// The short string without the bottom's undulation, to be fed by the block
+/// ([`on_the_block`]).
 fn short_string_on_the_block() -> Scenario {
     let mut sc = Scenario::from_file(Path::new(SHORT)).unwrap();
-    sc.feed.autodriller = false;
     sc.bit.x0 = 0.0;
     sc
+}
+
+/// The default inputs with the autodriller released: the block velocity feeds.
+fn on_the_block() -> Inputs {
+    Inputs {
+        autodriller: false,
+        ..Inputs::default()
+    }
 }
 
 /// Steps of 2 ms for `seconds` at block velocity `block`, the outputs after each.
@@ -54,7 +62,7 @@ fn axial_compliance(sc: &Scenario) -> f64 {
 #[test]
 fn off_bottom_and_back() {
     let sc = short_string_on_the_block();
-    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    let mut sim = Simulation::from_scenario(&sc, &on_the_block()).unwrap();
     let drilling = run(&mut sim, Inputs::default().block_velocity, 1.0);
     assert!(
         drilling
@@ -126,7 +134,7 @@ fn off_bottom_and_back() {
 #[test]
 fn drill_off_decays_as_the_closed_form() {
     let sc = short_string_on_the_block();
-    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    let mut sim = Simulation::from_scenario(&sc, &on_the_block()).unwrap();
     run(&mut sim, Inputs::default().block_velocity, 0.5);
     let off = run(&mut sim, 0.0, 8.0);
     let window = &off[1000..];
@@ -195,7 +203,7 @@ fn a_steady_start_picking_up_is_refused() {
     let sc = short_string_on_the_block();
     let inputs = Inputs {
         block_velocity: -0.01,
-        ..Inputs::default()
+        ..on_the_block()
     };
     let e = Simulation::from_scenario(&sc, &inputs)
         .err()
@@ -249,12 +257,11 @@ fn soft_string_hook_load(sc: &Scenario, mu: f64, f: f64) -> f64 {
 fn pick_up_and_slack_off_in_a_j_well() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/j_well.json");
     let mut sc = Scenario::from_file(Path::new(path)).unwrap();
-    sc.feed.autodriller = false;
     sc.bit.x0 = 0.0;
     let still = Inputs {
         top_drive_speed: 0.0,
         block_velocity: 0.0,
-        ..Inputs::default()
+        ..on_the_block()
     };
     let mut sim = Simulation::from_scenario(&sc, &still).unwrap();
     let mean = |o: &[Outputs]| o.iter().map(|o| o.hook_load).sum::<f64>() / o.len() as f64;
@@ -281,4 +288,190 @@ fn pick_up_and_slack_off_in_a_j_well() {
     assert!((picking_up / pu - 1.0).abs() < 0.05);
     assert!((slacking_off / so - 1.0).abs() < 0.05);
     assert!(picking_up > slacking_off);
+}
+
+/// Steps of 2 ms for `seconds` with the top-drive speed ramped linearly from its value to
+/// `speed` (rad/s), the block held; the outputs after each.
+fn ramp_top(sim: &mut Simulation, speed: f64, seconds: f64) -> Vec<Outputs> {
+    let from = sim.model().inputs().top_drive_speed;
+    let n = (seconds / 2e-3).round() as usize;
+    (1..=n)
+        .map(|k| {
+            let inputs = Inputs {
+                top_drive_speed: from + (speed - from) * k as f64 / n as f64,
+                block_velocity: 0.0,
+                ..sim.model().inputs()
+            };
+            sim.model_mut().set_inputs(&inputs);
+            sim.step(2e-3).unwrap();
+            sim.outputs()
+        })
+        .collect()
+}
+
+/// The short string on the block under `law` ("tanh" or "stick"), drilling 1 s at 60 rpm, then
+/// the top drive ramped to 0 over 2 s and held 10 s, the block held: the outputs at rest.
+fn stopped(law: &str) -> (Simulation, Vec<Outputs>) {
+    let mut sc = short_string_on_the_block();
+    sc.friction.law = serde_json::from_str(&format!("\"{law}\"")).unwrap();
+    let mut sim = Simulation::from_scenario(&sc, &on_the_block()).unwrap();
+    let w0 = sim.model().inputs().top_drive_speed;
+    ramp_top(&mut sim, w0, 1.0);
+    ramp_top(&mut sim, 0.0, 2.0);
+    let rest = ramp_top(&mut sim, 0.0, 10.0);
+    (sim, rest)
+}
+
+/// Under the stick law a stopped string comes to rest and holds its trapped torque, where the
+/// tanh law creeps; restarted, the bit breaks away when its torque reaches the static limit
+/// μ_s/μ_k μ W (docs/physics.md, "Static friction").
+#[test]
+fn stopped_rotation_holds_its_torque_and_breaks_away() {
+    let rpm = 60.0 / TAU;
+    let (_, creeping) = stopped("tanh");
+    let (mut sim, rest) = stopped("stick");
+    let at = |r: &[Outputs], t: f64| r[(t / 2e-3) as usize - 1];
+    for t in [1.0, 3.0, 6.0, 10.0] {
+        let (c, s) = (at(&creeping, t), at(&rest, t));
+        println!(
+            "{t:>4} s after the stop: tanh {:.0} N·m at {:.3} rpm, stick {:.0} N·m at {:.4} rpm",
+            c.surface_torque,
+            c.bit_angular_velocity * rpm,
+            s.surface_torque,
+            s.bit_angular_velocity * rpm
+        );
+    }
+    let late = &rest[(7.0 / 2e-3) as usize..];
+    let still = late
+        .iter()
+        .map(|o| o.bit_angular_velocity.abs() * rpm)
+        .fold(0.0, f64::max);
+    let (lo, hi) = late.iter().fold((f64::MAX, f64::MIN), |(lo, hi), o| {
+        (lo.min(o.surface_torque), hi.max(o.surface_torque))
+    });
+    let end = *rest.last().unwrap();
+    println!(
+        "stick law 7–10 s after the stop: bit at most {still:.4} rpm, surface torque {lo:.0}–{hi:.0} N·m"
+    );
+    assert!(
+        still < 0.05,
+        "the bit at rest 7 s after the stop: {still} rpm"
+    );
+    assert!(
+        (hi - lo) < 0.01 * hi,
+        "the trapped torque held: {lo}–{hi} N·m"
+    );
+    let crept = creeping.last().unwrap();
+    assert!(
+        crept.surface_torque < 0.5 * end.surface_torque,
+        "the tanh law creeps the torque away: {} against {} N·m",
+        crept.surface_torque,
+        end.surface_torque
+    );
+    // At rest the bit's torque is within its static limit: |T| ≤ μ_s/μ_k μ W.
+    let sc = short_string_on_the_block();
+    let ratio = sc.friction.static_ratio;
+    let limit = |o: &Outputs| sc.bit.mu * o.weight_on_bit;
+    assert!(end.torque_on_bit <= ratio * limit(&end) && end.torque_on_bit > 0.5 * limit(&end));
+
+    let w0 = Inputs::default().top_drive_speed;
+    let restart = ramp_top(&mut sim, w0, 2.0);
+    let band = sc.friction.stick_velocity / sim.model().bit_radius();
+    let broke = restart
+        .iter()
+        .position(|o| o.bit_angular_velocity.abs() > band)
+        .expect("the bit turns again");
+    let held = restart[..broke]
+        .iter()
+        .map(|o| o.torque_on_bit / limit(o))
+        .fold(0.0, f64::max);
+    let peak = restart
+        .iter()
+        .map(|o| o.surface_torque)
+        .fold(f64::MIN, f64::max);
+    println!(
+        "restart: the bit breaks away {:.3} s into the ramp at T/(μW) = {held:.4} (μ_s/μ_k {ratio}); \
+         surface torque peak {peak:.0} N·m, {:.0} N·m held at rest",
+        broke as f64 * 2e-3,
+        end.surface_torque
+    );
+    assert!(
+        (held - ratio).abs() < 0.02 * ratio,
+        "breakaway at the static limit: {held} vs {ratio}"
+    );
+    assert!(peak > end.surface_torque);
+}
+
+/// Engaged with the bit off bottom, the autodriller lowers the string at its largest velocity
+/// until the bit tags, then holds its setpoint against the zero it took off bottom; released,
+/// the block velocity feeds again.
+#[test]
+fn the_autodriller_engages_off_bottom_tags_and_holds() {
+    let sc = short_string_on_the_block();
+    let mut sim = Simulation::from_scenario(&sc, &Inputs::default()).unwrap();
+    let drilled = run(&mut sim, 0.0, 2.0);
+    assert!(drilled.iter().all(|o| o.drilling.on_bottom));
+    // Released: the block velocity feeds, the autodriller's command ignored.
+    let released = Inputs {
+        autodriller: false,
+        ..sim.model().inputs()
+    };
+    sim.model_mut().set_inputs(&released);
+    let up = run(&mut sim, -0.05, 3.0);
+    assert!(up.iter().all(|o| o.feed_velocity == -0.05));
+    let rotating = run(&mut sim, 0.0, 4.0);
+    let off_bottom = rotating[rotating.len() / 2..]
+        .iter()
+        .map(|o| o.hook_load)
+        .sum::<f64>()
+        / (rotating.len() - rotating.len() / 2) as f64;
+    assert!(rotating.iter().all(|o| !o.drilling.on_bottom));
+    let gap = rotating.last().unwrap().hole_depth - rotating.last().unwrap().bit_depth;
+
+    let engaged = Inputs {
+        autodriller: true,
+        ..sim.model().inputs()
+    };
+    sim.model_mut().set_inputs(&engaged);
+    let vmax = sc.feed.max_block_velocity;
+    let down = run(&mut sim, 0.0, 60.0);
+    let tag = down
+        .iter()
+        .position(|o| o.drilling.on_bottom)
+        .expect("the bit tags");
+    let lowering = &down[(0.5 / 2e-3) as usize..tag];
+    assert!(
+        lowering
+            .iter()
+            .all(|o| (o.feed_velocity - vmax).abs() < 1e-12),
+        "off bottom the autodriller lowers at max_block_velocity: {:?}",
+        lowering
+            .iter()
+            .map(|o| o.feed_velocity)
+            .step_by(250)
+            .collect::<Vec<_>>()
+    );
+    let expected = gap / vmax;
+    let tagged = tag as f64 * 2e-3;
+    let zero = sim
+        .model()
+        .drilling()
+        .and_then(|d| d.state.autodriller)
+        .unwrap()
+        .off_bottom_hook_load;
+    let last = &down[down.len() - 2500..];
+    let wob = last.iter().map(|o| o.weight_on_bit).sum::<f64>() / last.len() as f64;
+    let setpoint = Inputs::default().wob_setpoint;
+    println!(
+        "engaged {gap:.3} m off bottom: tags after {tagged:.2} s (gap/max_block_velocity \
+         {expected:.2} s); zero {:.1} kN against {:.1} kN rotating off bottom; WOB over the \
+         last 5 s {:.1} kN (setpoint {:.0})",
+        zero / 1e3,
+        off_bottom / 1e3,
+        wob / 1e3,
+        setpoint / 1e3
+    );
+    assert!((tagged - expected).abs() < 0.1 * expected + 1.0);
+    assert!((zero - off_bottom).abs() < 0.005 * off_bottom);
+    assert!((wob - setpoint).abs() < 0.05 * setpoint, "WOB {wob} N");
 }

@@ -67,6 +67,7 @@ fn detournay_steady_state_matches_the_analytic_values() {
         top_drive_speed: rpm(120.0),
         wob_setpoint: 40e3,
         block_velocity: 0.0,
+        autodriller: true,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     let r = run(&mut sim, 20.0, &|_| inputs);
@@ -116,6 +117,7 @@ fn detournay_stick_slip_at_low_speed_and_the_index_by_hand() {
         top_drive_speed: rpm(30.0),
         wob_setpoint: 100e3,
         block_velocity: 0.0,
+        autodriller: true,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     let mut r = run(&mut sim, 20.0, &|_| inputs);
@@ -214,11 +216,11 @@ fn default_paper_run_keeps_the_bit_axial_velocity_of_the_papers_order() {
 fn bit_bounce_gives_no_load_and_no_cutting() {
     let mut sc = vertical();
     sc.bit.law = BitLawKind::Formation;
-    sc.feed.autodriller = false;
     let drilling = Inputs {
         top_drive_speed: rpm(60.0),
         wob_setpoint: 0.0,
         block_velocity: 0.001,
+        autodriller: false,
     };
     let mut sim = Simulation::from_scenario(&sc, &drilling).unwrap();
     let lift = move |t: f64| Inputs {
@@ -268,6 +270,7 @@ fn restore_repeats_a_detournay_run_bit_for_bit() {
         top_drive_speed: rpm(60.0),
         wob_setpoint: 50e3,
         block_velocity: 0.0,
+        autodriller: true,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     run(&mut sim, 1.0, &|_| inputs);

@@ -244,7 +244,7 @@ fn shape(v: &Value) -> String {
 /// The serialized state's layout, recorded with the format version it is written under. A
 /// change of the state's types changes the layout's hash: bump `state_format::VERSION` and
 /// record both here.
-const LAYOUT: (u32, u32) = (4, 0x9f04_e145);
+const LAYOUT: (u32, u32) = (5, 0x315e_ede4);
 
 #[test]
 fn the_format_version_follows_the_layout_and_unknown_fields_are_refused() {

@@ -12,6 +12,7 @@ const INPUTS: Inputs = Inputs {
     top_drive_speed: std::f64::consts::PI,
     wob_setpoint: 50e3,
     block_velocity: 0.0,
+    autodriller: true,
 };
 /// Communication step and horizon (s); the statistics are over the last half.
 const DT: f64 = 2e-3;

@@ -386,7 +386,8 @@ fn hunt_crossley_force_rises_from_zero_at_first_touch() {
     let axis = [0.0, 0.0, 1.0];
     let closing = 0.2; // m/s into the wall
     let force = |p: &ContactParams, delta: f64| {
-        contact_load(delta, &n, &[closing, 0.0, 0.0], 0.0, &axis, 0.1, p).map_or(0.0, |l| l.2[0])
+        contact_load(delta, &n, &[closing, 0.0, 0.0], 0.0, &axis, 0.1, p, None)
+            .map_or(0.0, |l| l.2[0])
     };
     // The paper's law jumps by c δ̇ at touch; Hunt–Crossley's is k δ^e (1 + (c_HC/k) δ̇).
     assert!((force(&paper, 1e-12) - paper.damping * closing).abs() < 1e-3);

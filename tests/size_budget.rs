@@ -43,6 +43,7 @@ fn inputs() -> Inputs {
         top_drive_speed: 2.0 * std::f64::consts::PI,
         wob_setpoint: 100e3,
         block_velocity: 0.0,
+        autodriller: true,
     }
 }
 

@@ -11,7 +11,6 @@ use drillstring::system::Inputs;
 fn short() -> Scenario {
     let mut sc = Scenario::from_json(include_str!("data/vertical_detournay.json"), None).unwrap();
     sc.bit.law = BitLawKind::Formation;
-    sc.feed.autodriller = false;
     sc
 }
 
@@ -19,6 +18,7 @@ const DRILLING: Inputs = Inputs {
     top_drive_speed: 2.0 * std::f64::consts::PI,
     wob_setpoint: 0.0,
     block_velocity: 0.001,
+    autodriller: false,
 };
 
 /// The block lifts the string by 10 cm at 1 s and lowers it again at 3 s: the bit leaves the

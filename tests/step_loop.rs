@@ -69,6 +69,7 @@ fn running_simulation(params: HhtParams, internal_step: f64) -> Simulation {
         top_drive_speed: 6.0,
         wob_setpoint: 2e4,
         block_velocity: 0.01,
+        autodriller: false,
     });
     Simulation::steady(model, q, params, internal_step).unwrap()
 }

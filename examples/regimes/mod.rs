@@ -60,7 +60,6 @@ pub fn all(scale: f64) -> Vec<Regime> {
     let case2 = scenario(&root, "resources/case2.json");
     let mut bounce = scenario(&root, "tests/data/vertical_detournay.json");
     bounce.bit.law = BitLawKind::Detournay;
-    bounce.feed.autodriller = false;
     let base = Inputs::default();
     let at = |speed: f64, wob: f64| Inputs {
         top_drive_speed: rpm(speed),
@@ -125,6 +124,7 @@ pub fn all(scale: f64) -> Vec<Regime> {
                 top_drive_speed: rpm(120.0),
                 wob_setpoint: 0.0,
                 block_velocity: 1e-3,
+                autodriller: false,
             },
             drive: None,
             schedule: Some(lift_and_land),

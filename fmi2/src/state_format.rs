@@ -17,7 +17,8 @@
 //! | 28 + g   | n     | payload                                            |
 //!
 //! Version 2 (before this envelope) was the magic, the version and the payload; version 3 the
-//! envelope around the layout before the model's state became one value (Model::save).
+//! envelope around the layout before the model's state became one value (Model::save); version
+//! 4 the layout before the stick law's memories and the autodriller input.
 
 use std::fmt;
 
@@ -25,7 +26,7 @@ use std::fmt;
 /// apart).
 pub const MAGIC: &[u8; 8] = b"DSFMUST\0";
 /// The format version written and the only one read.
-pub const VERSION: u32 = 4;
+pub const VERSION: u32 = 5;
 
 /// What did not match when reading a serialized state.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -133,6 +133,7 @@ impl Drillstring {
             top_drive_speed: start(vr::TOP_DRIVE_SPEED),
             wob_setpoint: start(vr::WOB_SETPOINT),
             block_velocity: start(vr::BLOCK_VELOCITY),
+            autodriller: start(vr::AUTODRILLER) != 0.0,
         }
     }
 
@@ -237,6 +238,7 @@ impl fmi2::Model for Drillstring {
             Causality::Input => match v.vr {
                 vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed,
                 vr::WOB_SETPOINT => self.inputs.wob_setpoint,
+                vr::AUTODRILLER => f64::from(u8::from(self.inputs.autodriller)),
                 _ => self.inputs.block_velocity,
             },
             Causality::Output => outputs::value(&self.outputs, &self.sensors, v.vr),
@@ -255,6 +257,7 @@ impl fmi2::Model for Drillstring {
             vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed = x,
             vr::WOB_SETPOINT => self.inputs.wob_setpoint = x,
             vr::BLOCK_VELOCITY => self.inputs.block_velocity = x,
+            vr::AUTODRILLER => self.inputs.autodriller = x != 0.0,
             r => {
                 self.overrides[index(r)] = Some(x);
                 self.sim = None;

@@ -119,13 +119,14 @@ impl BitLaw for DetournayBit {
         }
         let n = self.blades as f64;
         let [wob, torque, dw, dt] = self.forces(d);
-        let (g, dg) = tanh_with_slope(s.spin / STICK_SPIN);
+        let sign = s.rotation_sign(STICK_SPIN);
+        let g = sign.value;
         BitLoad {
             wob,
             tob: torque * g,
             dwob_dangle: dw * dd_dangle,
-            dtob_dangle: dt * g * dd_dangle,
-            dtob_dspin: torque * dg / STICK_SPIN,
+            dtob_dangle: dt * g * dd_dangle + torque * sign.d_angle,
+            dtob_dspin: torque * sign.d_spin,
             dwob_dposition: dw * n,
             dtob_dposition: dt * g * n,
         }
@@ -140,7 +141,7 @@ impl BitLaw for DetournayBit {
         let [wob, torque, _, _] = if d > 0.0 { self.forces(d) } else { [0.0; 4] };
         Some(Steady {
             wob,
-            tob: torque * (spin / STICK_SPIN).tanh(),
+            tob: torque * BitState::turning(spin).rotation_sign(STICK_SPIN).value,
             rop: d * spin.max(0.0) / TAU,
             depth: d,
         })
@@ -175,6 +176,7 @@ mod tests {
             spin: TAU,
             position: 0.0,
             wob_setpoint: 0.0,
+            stick: None,
         };
         let l = bit.load(&cut, &s);
         assert!((l.wob - w).abs() < 1e-6 * w && (l.tob - st.tob).abs() < 1e-6 * st.tob);
@@ -185,6 +187,19 @@ mod tests {
                 angle: 0.3,
                 spin: 0.04,
                 position: 1e-4,
+                ..s
+            },
+            1e-5,
+        );
+        // Stuck under the stick law, the torque's sign follows the angle.
+        crate::bit::tests::check_derivatives(
+            &bit,
+            &cut,
+            BitState {
+                angle: 0.3,
+                spin: 0.0,
+                position: 1e-4,
+                stick: Some(crate::bit::tests::STUCK),
                 ..s
             },
             1e-5,

@@ -44,7 +44,7 @@ impl BitLaw for FormationBit {
         if penetration <= 0.0 {
             return BitLoad::default();
         }
-        p.load_with_torque(p.kf * penetration, -p.kf * p.x0 * cos, p.kf, s.spin)
+        p.load_with_torque(p.kf * penetration, -p.kf * p.x0 * cos, p.kf, s)
     }
 
     fn steady(&self, feed: Feed, spin: f64, _wob_setpoint: f64) -> Option<Steady> {
@@ -60,7 +60,7 @@ impl BitLaw for FormationBit {
         };
         Some(Steady {
             wob,
-            tob: self.paper.torque_factor(spin).0 * wob,
+            tob: self.paper.torque_factor(&BitState::turning(spin)).0 * wob,
             rop: self.rop(wob, spin),
             depth: self.drillability * wob.max(0.0),
         })
@@ -95,6 +95,7 @@ mod tests {
             spin: 1.3,
             position: 0.0,
             wob_setpoint: 0.0,
+            stick: None,
         };
         crate::bit::tests::check_derivatives(&bit, &cut, s, 1e-6);
         // 25 MN/m: lifted 5 mm above the bottom, the bit carries nothing.

@@ -14,6 +14,8 @@ pub use detournay::DetournayBit;
 pub use formation::FormationBit;
 pub use prescribed::PaperBit;
 
+use crate::friction::Stick;
+
 /// What a bit law sees of the bit.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BitState {
@@ -25,6 +27,75 @@ pub struct BitState {
     pub position: f64,
     /// The WOB setpoint (N): only the prescribed law uses it, as its static weight W0.
     pub wob_setpoint: f64,
+    /// Under the stick law, its constants (the stick distance in radians, the band in rad/s) and
+    /// the bit's memory:
+    /// the sign of the torque comes from the bit's angle instead of its spin.
+    pub stick: Option<(Stick, BitStick)>,
+}
+
+/// The bit's memory under the stick law (docs/physics.md, "Static friction"): its angle at the
+/// last committed step, its elastic slip ζ and whether it sticks.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BitStick {
+    /// θ_bit at the last committed step (rad).
+    pub angle: f64,
+    /// The elastic slip ζ (units of the stick angle).
+    pub slip: f64,
+    /// Whether the bit stuck at the last committed step.
+    pub stuck: bool,
+}
+
+/// The sign of the bit's rotation in its torque, with its slopes by spin and by angle.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RotationSign {
+    /// The sign, in [−1, 1] sliding (beyond only while stuck, up to μ_s/μ_k).
+    pub value: f64,
+    /// ∂/∂ω_bit (s/rad).
+    pub d_spin: f64,
+    /// ∂/∂θ_bit (1/rad).
+    pub d_angle: f64,
+}
+
+impl BitState {
+    /// A bit turning at `spin` (rad/s) under the tanh law, at its start: the steady states.
+    pub fn turning(spin: f64) -> Self {
+        BitState {
+            spin,
+            ..BitState::default()
+        }
+    }
+
+    /// The sign of the rotation in the bit's torque: tanh(ω/ω_s), or under the stick law the
+    /// return-mapped slip ζ of the bit's angle (docs/physics.md, "Static friction").
+    pub fn rotation_sign(&self, spin_scale: f64) -> RotationSign {
+        match self.stick_slip() {
+            Some((value, stuck)) => RotationSign {
+                value,
+                d_spin: 0.0,
+                d_angle: match (stuck, self.stick) {
+                    (true, Some((law, _))) => 1.0 / law.distance,
+                    _ => 0.0,
+                },
+            },
+            None => {
+                let (t, dt) = tanh_with_slope(self.spin / spin_scale);
+                RotationSign {
+                    value: t,
+                    d_spin: dt / spin_scale,
+                    d_angle: 0.0,
+                }
+            }
+        }
+    }
+
+    /// Under the stick law, the bit's slip ζ at this angle and whether it sticks.
+    pub fn stick_slip(&self) -> Option<(f64, bool)> {
+        let (law, m) = self.stick?;
+        let trial = m.slip + (self.angle - m.angle) / law.distance;
+        let ([z], stuck) = law.sign([trial], law.holds(m.stuck, self.spin));
+        Some((z, stuck))
+    }
 }
 
 /// The rock's axial force (upward along the hole) and torque (against the rotation) on the bit,
@@ -125,6 +196,34 @@ fn tanh_with_slope(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A bit stuck under the stick law near angle 0.3 rad, 0.25 of its stick angle away.
+    pub(super) const STUCK: (Stick, BitStick) = (
+        Stick {
+            static_ratio: 1.3,
+            distance: 0.01,
+            velocity: 0.05,
+        },
+        BitStick {
+            angle: 0.2975,
+            slip: 0.0,
+            stuck: true,
+        },
+    );
+
+    #[test]
+    fn a_stuck_bit_turns_its_torque_with_the_angle() {
+        let s = BitState {
+            angle: 0.3,
+            stick: Some(STUCK),
+            ..BitState::default()
+        };
+        let sign = s.rotation_sign(1.0);
+        assert!((sign.value - 0.25).abs() < 1e-12 && sign.d_angle == 100.0);
+        // Past μ_s/μ_k it slides at the kinetic torque, the sign no longer the angle's.
+        let slid = BitState { angle: 0.3175, ..s }.rotation_sign(1.0);
+        assert_eq!((slid.value, slid.d_angle), (1.0, 0.0));
+    }
 
     /// Central differences of a law's load in angle, spin and position against its derivatives,
     /// relative to `scale`.

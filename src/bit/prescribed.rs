@@ -1,7 +1,7 @@
 //! The paper's bit law read literally (docs/drilling.md, "prescribed"): a force and torque that
 //! depend on the bit's angle and speed but not on where the bit is. Kept for comparison only.
 
-use super::{BitLaw, BitLoad, BitState, Cut, Feed, Steady, tanh_with_slope};
+use super::{BitLaw, BitLoad, BitState, Cut, Feed, Steady};
 use std::f64::consts::TAU;
 
 /// The constants of the paper's law after Khulief et al.
@@ -35,13 +35,15 @@ impl Default for PaperBit {
 
 impl PaperBit {
     /// The torque factor f(ω) = μ_k (tanh ω + α1 ω/(1 + α2 ω²)) of T_TOB = f(ω) F_WOB (paper §3.3),
-    /// and df/dω.
-    pub fn torque_factor(&self, w: f64) -> (f64, f64) {
+    /// tanh ω the stick law's sign under it (docs/physics.md, "Static friction"), and
+    /// ∂f/∂ω, ∂f/∂θ.
+    pub fn torque_factor(&self, s: &BitState) -> (f64, f64, f64) {
+        let w = s.spin;
         let den = 1.0 + self.alpha2 * w * w;
-        let (t, dt) = tanh_with_slope(w);
-        let f = t + self.alpha1 * w / den;
-        let df = dt + self.alpha1 * (1.0 - self.alpha2 * w * w) / (den * den);
-        (self.mu * f, self.mu * df)
+        let sign = s.rotation_sign(1.0);
+        let f = sign.value + self.alpha1 * w / den;
+        let df = sign.d_spin + self.alpha1 * (1.0 - self.alpha2 * w * w) / (den * den);
+        (self.mu * f, self.mu * df, self.mu * sign.d_angle)
     }
 
     /// The load of an axial force W (with ∂W/∂θ and ∂W/∂z) and the paper's torque f(ω) W.
@@ -50,14 +52,14 @@ impl PaperBit {
         wob: f64,
         dwob_dangle: f64,
         dwob_dposition: f64,
-        spin: f64,
+        s: &BitState,
     ) -> BitLoad {
-        let (f, df) = self.torque_factor(spin);
+        let (f, df, df_dangle) = self.torque_factor(s);
         BitLoad {
             wob,
             tob: f * wob,
             dwob_dangle,
-            dtob_dangle: f * dwob_dangle,
+            dtob_dangle: f * dwob_dangle + df_dangle * wob,
             dtob_dspin: df * wob,
             dwob_dposition,
             dtob_dposition: f * dwob_dposition,
@@ -71,7 +73,7 @@ impl BitLaw for PaperBit {
     fn load(&self, _cut: &Cut, s: &BitState) -> BitLoad {
         let (sin, cos) = s.angle.sin_cos();
         let wob = s.wob_setpoint + self.kf * self.x0 * (1.0 - sin);
-        self.load_with_torque(wob, -self.kf * self.x0 * cos, 0.0, s.spin)
+        self.load_with_torque(wob, -self.kf * self.x0 * cos, 0.0, s)
     }
 
     /// sin θ averages to zero over a revolution: F_WOB = W0 + k_f x0. A force has no rate of
@@ -81,7 +83,7 @@ impl BitLaw for PaperBit {
         let wob = wob_setpoint + self.kf * self.x0;
         Some(Steady {
             wob,
-            tob: self.torque_factor(spin).0 * wob,
+            tob: self.torque_factor(&BitState::turning(spin)).0 * wob,
             rop,
             depth: if spin > 0.0 { rop * TAU / spin } else { 0.0 },
         })
@@ -105,8 +107,14 @@ mod tests {
             spin: 1.3,
             position: 0.0,
             wob_setpoint: 1e5,
+            stick: None,
         };
         crate::bit::tests::check_derivatives(&PaperBit::default(), &cut, s, 1e-6);
+        let stuck = BitState {
+            stick: Some(crate::bit::tests::STUCK),
+            ..s
+        };
+        crate::bit::tests::check_derivatives(&PaperBit::default(), &cut, stuck, 1e-6);
         // At θ = π/2 the undulation term vanishes: F_WOB = W0.
         let up = BitState {
             angle: std::f64::consts::FRAC_PI_2,

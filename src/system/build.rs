@@ -7,6 +7,7 @@ use crate::Error;
 use crate::bit::{BitLaw, DetournayBit, FormationBit, PaperBit};
 use crate::config::{BitLawKind, Scenario};
 use crate::contact::ContactParams;
+use crate::friction::{FrictionLaw, Stick};
 use crate::string::{DrillString, Material, MeshRule, SectionSpec};
 use crate::well::{Hole, HoleSection, Shape, Station, WellPath};
 
@@ -93,8 +94,13 @@ impl Model {
             }),
         };
         model = model.with_bit(law, 0.0);
-        if sc.feed.autodriller {
-            model = model.with_autodriller(sc.feed.max_block_velocity);
+        model = model.with_autodriller(sc.feed.max_block_velocity);
+        if sc.friction.law == FrictionLaw::Stick {
+            model = model.with_stick(Stick {
+                static_ratio: sc.friction.static_ratio,
+                distance: sc.friction.stick_distance,
+                velocity: sc.friction.stick_velocity,
+            });
         }
         if let Some(d) = model.drilling.as_mut() {
             d.ssi_window = sc.feed.ssi_window;

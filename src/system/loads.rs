@@ -224,17 +224,17 @@ impl Dynamics for Model {
 
     fn end_step(&mut self, step: &StepEnd<'_>) {
         if let Some(c) = self.contact.as_mut() {
+            c.commit_stick(&self.string, step.q, step.v);
             c.record_maxima();
         }
         let state = self.bit_state(step.q, step.v);
         let hook_load = self.hook_load(|i| step.inertia[i] + step.forces[i]);
         if let Some(d) = self.drilling.as_mut() {
-            d.end_step(step.t, step.h, &state, hook_load);
-            // The autodriller's new command is the feed; a block-velocity feed changes only
-            // with the inputs.
-            if d.state.autodriller.is_some() {
-                self.top.follow(d.state.autodriller.as_ref());
-            }
+            let released = (!self.top.autodriller).then_some(self.top.feed());
+            d.end_step(step.t, step.h, &state, hook_load, released);
+            // The autodriller's new command is the feed if it is engaged; a block-velocity
+            // feed changes only with the inputs.
+            self.top.follow(d.state.autodriller.as_ref());
         }
     }
 

@@ -26,6 +26,7 @@ use crate::bit::{BitLaw, BitState};
 use crate::contact::{ContactMemory, ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingState};
 use crate::feed::Autodriller;
+use crate::friction::Stick;
 use crate::imbalance::Imbalance;
 use crate::string::DrillString;
 use crate::well::{Hole, Vec3, WellPath};
@@ -69,6 +70,8 @@ pub struct Inputs {
     pub wob_setpoint: f64,
     /// Downward feed velocity of the string top (m/s).
     pub block_velocity: f64,
+    /// Whether the autodriller feeds (else the block velocity does).
+    pub autodriller: bool,
 }
 
 impl Default for Inputs {
@@ -79,6 +82,7 @@ impl Default for Inputs {
             top_drive_speed: c::TOP_DRIVE_SPEED.start,
             wob_setpoint: c::WOB_SETPOINT.start,
             block_velocity: c::BLOCK_VELOCITY.start,
+            autodriller: c::AUTODRILLER.start != 0.0,
         }
     }
 }
@@ -212,6 +216,24 @@ impl Model {
         self
     }
 
+    /// Puts the wall contact and the bit under the stick law (docs/physics.md, "Static
+    /// friction"), once both are added: the bit's stick distance and Karnopp band are the
+    /// wall's over the bit radius. The memories start at [`Model::start_at`].
+    pub fn with_stick(mut self, stick: Stick) -> Self {
+        if let Some(c) = self.contact.as_mut() {
+            c.use_stick(stick);
+        }
+        let radius = self.bit_radius();
+        if let Some(d) = self.drilling.as_mut() {
+            d.stick = Some(Stick {
+                distance: stick.distance / radius,
+                velocity: stick.velocity / radius,
+                ..stick
+            });
+        }
+        self
+    }
+
     /// Gives section i's mass centre the offset `eccentricity(i)` from the axis (m): a mass
     /// imbalance, none if every offset is 0.
     pub fn with_imbalance(mut self, eccentricity: impl Fn(usize) -> f64) -> Self {
@@ -292,6 +314,10 @@ impl Model {
             spin: v[b + 3],
             position: moved.dot(&self.bit_axis),
             wob_setpoint: self.wob_setpoint,
+            stick: self
+                .drilling
+                .as_ref()
+                .and_then(|d| d.stick.zip(d.state.stick)),
         }
     }
 
@@ -317,6 +343,7 @@ impl Model {
             top_drive_speed: self.top.speed,
             wob_setpoint: self.wob_setpoint,
             block_velocity: self.top.block_velocity,
+            autodriller: self.top.autodriller,
         }
     }
 
@@ -325,6 +352,7 @@ impl Model {
     pub fn set_inputs(&mut self, inputs: &Inputs) {
         self.top.speed = inputs.top_drive_speed;
         self.top.block_velocity = inputs.block_velocity;
+        self.top.autodriller = inputs.autodriller;
         self.wob_setpoint = inputs.wob_setpoint;
         let autodriller = self
             .drilling

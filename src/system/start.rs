@@ -81,6 +81,9 @@ impl Model {
             md: self.path.project_near(&bit, md_hint),
         };
         self.begin_step(q0);
+        if let Some(c) = self.contact.as_mut() {
+            c.start_stick(&self.string, q0, v0);
+        }
         let state = self.bit_state(q0, v0);
         if let Some(d) = self.drilling.as_mut() {
             d.start(0.0, &state);
@@ -108,8 +111,9 @@ impl Model {
     /// string is fed at its ROP and statics balances its load.
     fn steady_drilling(&mut self) -> Result<(), Error> {
         let (spin, w0, vb) = (self.top.speed, self.wob_setpoint, self.top.block_velocity);
+        let engaged = self.top.autodriller;
         if let Some(d) = self.drilling.as_mut() {
-            let rop = d.steady_at(spin, w0, vb)?.rop;
+            let rop = d.steady_at(spin, w0, vb, engaged)?.rop;
             self.top.set_feed(rop);
         }
         Ok(())

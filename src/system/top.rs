@@ -17,6 +17,8 @@ pub struct Top {
     pub speed: f64,
     /// The block velocity input (m/s): the feed unless the autodriller feeds.
     pub block_velocity: f64,
+    /// The autodriller input: whether the autodriller feeds, if there is one.
+    pub autodriller: bool,
     /// The feed in effect along the top tangent, positive down the hole (m/s).
     feed: f64,
     /// Hole axis at the top (unit vector).
@@ -29,6 +31,7 @@ impl Top {
         Top {
             speed: 0.0,
             block_velocity: 0.0,
+            autodriller: false,
             feed: 0.0,
             axis,
         }
@@ -44,9 +47,13 @@ impl Top {
         self.axis
     }
 
-    /// The feed from its source: the autodriller's command if it feeds, else the block velocity.
+    /// The feed from its source: the autodriller's command if it is engaged, else the block
+    /// velocity.
     pub fn follow(&mut self, autodriller: Option<&Autodriller>) {
-        self.feed = autodriller.map_or(self.block_velocity, |a| a.velocity);
+        self.feed = match autodriller {
+            Some(a) if self.autodriller => a.velocity,
+            _ => self.block_velocity,
+        };
     }
 
     /// Feeds at `feed` (m/s) whatever the source: the steady ROP of the start, or a restored

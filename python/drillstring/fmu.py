@@ -21,15 +21,10 @@ import numpy as np
 # workers by value (cloudpickle), with the modules they use by name.
 from fmpy import fmi1, fmi2
 
+from . import units
+from .errors import BadInput, Failed  # noqa: F401 (the commands take them from here)
+
 SETTABLE = ("input", "parameter")
-
-
-class BadInput(ValueError):
-    """A value on the command line the FMU would refuse: one line, named, said before any run."""
-
-
-class Failed(RuntimeError):
-    """A run the FMU refused or could not complete: one line, the FMU's own reason."""
 
 
 def parse_assignment(text, option):
@@ -53,6 +48,8 @@ class Model:
         except Exception as e:  # a damaged zip or an XML fmpy refuses
             raise BadInput(f"{self.path} is not a readable FMU: {e}") from None
         self.variables = {v.name: v for v in self.md.modelVariables}
+        self.units = {u.name: units.Unit.of_fmi(u) for u in self.md.unitDefinitions}
+        self.conversions = []  # "name = 100 kN → 100000 N" per value given with a unit
         self._unzipped = None
 
     @property
@@ -87,13 +84,17 @@ class Model:
         raise BadInput(f"{option}: {name!r} {what} of {self.path.name}{hint}")
 
     def parse(self, name, text, option):
-        """A value given as text, typed by the variable and checked against its min/max."""
+        """A value given as text, typed by the variable and checked against its min/max. A Real
+        may carry a unit of the variable's dimension (`100kN`), a bare number is in the
+        variable's unit; each conversion is kept in `conversions`."""
         var = self.settable(name, option)
         text = text.strip()
+        if var.type == "Real":
+            value = self.real(var, text, option)
+            self.check(name, value, option)
+            return value
         try:
-            if var.type == "Real":
-                value = float(text)
-            elif var.type in ("Integer", "Enumeration"):
+            if var.type in ("Integer", "Enumeration"):
                 value = int(text)
             elif var.type == "Boolean":
                 value = {"true": True, "1": True, "false": False, "0": False}[text.lower()]
@@ -102,6 +103,21 @@ class Model:
         except (ValueError, KeyError):
             raise BadInput(f"{option}: {name} = {text!r} is not a {var.type}") from None
         self.check(name, value, option)
+        return value
+
+    def real(self, var, text, option):
+        """A Real variable's value from text with or without a unit."""
+        unit = self.units.get(var.unit) if var.unit else units.DIMENSIONLESS
+        if unit is None:  # a unit without a BaseUnit: nothing to convert by
+            try:
+                return float(text)
+            except ValueError:
+                raise BadInput(
+                    f"{option}: {var.name} = {text!r}: give a bare number in {var.unit}"
+                ) from None
+        value, read = units.convert(text, unit, unit, f"{option}: {var.name} =")
+        if read:
+            self.conversions.append(f"{var.name} = {read}")
         return value
 
     def check(self, name, value, option):

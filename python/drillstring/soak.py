@@ -19,9 +19,10 @@ from tqdm import tqdm
 
 from .cases import SHORT
 from .fmu import Instance
-from .signal import rad_s
+from .signal import RPM, rad_s
 
-RPM = (90.0, 120.0)
+SPEEDS = (rad_s(90.0), rad_s(120.0))  # rad/s: the top drive's, taken in turn
+WARMUP = 10.0  # s simulated before memory is sampled: the allocations of the first steps settle
 
 
 def rss_kib():
@@ -73,14 +74,15 @@ def long_run(
     seconds,
     step=0.01,
     period=10.0,
-    warmup=10.0,
+    warmup=WARMUP,
     sample=5.0,
     scenario=SHORT,
-    rpm=RPM,
+    speeds=SPEEDS,
     report=None,
     progress=False,
 ):
-    """Runs one instance for `seconds` simulated seconds. Returns a dict: rss (list of (t, VmRSS
+    """Runs one instance for `seconds` simulated seconds, the top drive at each of `speeds`
+    (rad/s) in turn for `period` s. Returns a dict: rss (list of (t, VmRSS
     kB, C heap kB) from the end of the warm-up on, every `sample` s), nonfinite (count of
     NaN/inf outputs read), steps, wall (s), first and last (the outputs at the start and at the
     end, by name), steps_taken (internal integrator steps)."""
@@ -95,7 +97,7 @@ def long_run(
     started = time.time()
     for k in tqdm(range(n), unit="step", disable=not progress):
         if k % per_period == 0:
-            inst.set({"top_drive_speed": rad_s(rpm[(k // per_period) % len(rpm)])})
+            inst.set({"top_drive_speed": speeds[(k // per_period) % len(speeds)]})
         inst.step(k * step, step)
         nonfinite += sum(1 for x in inst.get(*names) if not math.isfinite(x))
         if k + 1 >= after_warmup and (k + 1 - after_warmup) % per_sample == 0:
@@ -193,7 +195,8 @@ def main(args, model):
 
     print(
         f"long run: {seconds:g} s simulated at {args.step} s steps, {scenario}, top drive at "
-        f"{' / '.join(f'{x:g}' for x in args.rpm)} rpm for {args.period:g} s each"
+        f"{' / '.join(f'{x * RPM:g}' for x in args.top_drive_speeds)} rpm for {args.period:g} s "
+        "each"
     )
     r = long_run(
         md,
@@ -202,7 +205,7 @@ def main(args, model):
         step=args.step,
         period=args.period,
         scenario=scenario,
-        rpm=args.rpm,
+        speeds=args.top_drive_speeds,
         report=report,
         progress=True,
     )

@@ -39,21 +39,33 @@ MAP_AXES = ("wob_setpoint", "top_drive_speed")
 
 def parse_axis(model, spec):
     """NAME=v1,v2,... or NAME=start:stop:count (Real or Integer) -> (name, values), each value
-    checked against the variable's range."""
+    checked against the variable's range; a Real's values may carry units (30rpm:150rpm:5)."""
     name, rest = parse_assignment(spec, "--axis")
     var = model.settable(name, "--axis")
     parts = rest.split(":")
     if var.type in ("Real", "Integer") and len(parts) == 3:
         try:
-            lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+            n = int(parts[2])
         except ValueError:
             raise BadInput(f"--axis {spec!r}: expected start:stop:count") from None
-        vals = np.linspace(lo, hi, n)
-        vals = [float(v) for v in vals] if var.type == "Real" else [int(round(v)) for v in vals]
+        if n < 1:
+            raise BadInput(f"--axis {spec!r}: the count must be >= 1")
+        if var.type == "Real":
+            lo, hi = (model.real(var, x, "--axis") for x in parts[:2])
+            vals = [float(v) for v in np.linspace(lo, hi, n)]
+        else:
+            lo, hi = (model.parse(name, x, "--axis") for x in parts[:2])
+            vals = [int(round(v)) for v in np.linspace(lo, hi, n)]
         for v in vals:
             model.check(name, v, "--axis")
         return name, vals
     return name, [model.parse(name, v, "--axis") for v in rest.split(",")]
+
+
+def check_horizon(horizon):
+    """A point's means are over its second half: at least two steps."""
+    if round(horizon / DT) < 2:
+        raise BadInput(f"--horizon {horizon:g} s: shorter than two steps of {DT} s")
 
 
 def format_value(v):
@@ -96,8 +108,7 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
     """Runs the grid of `axes` ([(name, values)]) with the fixed `start` values and writes
     DIR/sweep.csv and the plots. Returns (rows, maps): rows are dicts with the axis values and
     COLUMNS, in grid order; maps are what ssi_map.png shows (see plot_map)."""
-    if round(horizon / DT) < 2:
-        raise BadInput(f"--horizon {horizon:g}: shorter than two steps of {DT} s")
+    check_horizon(horizon)
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = grid(axes)

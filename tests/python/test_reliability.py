@@ -23,6 +23,7 @@ from fmpy.fmi2 import fmi2LastSuccessfulTime
 
 from conftest import OUTPUTS, SHORT, Slave, run_steps
 from drillstring import soak
+from drillstring.signal import rad_s
 
 DISCARD, ERROR = 2, 3
 OTHER_GUID = "{00000000-0000-0000-0000-000000000000}"
@@ -214,7 +215,14 @@ def test_long_run_with_memory_flat_and_no_nan(md, unzipped, capsys):
     (the string stick-slips); memory sampled every 5 s after the first 10 s. (The hour:
     drillstring soak.)"""
     r = soak.long_run(
-        md, unzipped, 40.0, step=0.01, period=10.0, warmup=10.0, sample=5.0, rpm=(90.0, 120.0)
+        md,
+        unzipped,
+        40.0,
+        step=0.01,
+        period=10.0,
+        warmup=10.0,
+        sample=5.0,
+        speeds=(rad_s(90.0), rad_s(120.0)),
     )
     rss, heap = memory_growth(r["rss"])
     with capsys.disabled():

@@ -13,6 +13,7 @@ import importlib
 import re
 import sys
 
+from . import tables
 from .cases import CASES as PAPER_CASES
 from .fmu import BadInput, Failed, Model
 from .rig import CONTROLLERS
@@ -353,6 +354,38 @@ CHECKS = {
 }
 
 
+def ssi_windows(args, model):
+    """The stick-slip windows (s) of a command's runs: --window, the ssi_window given (an axis
+    of them), else the FMU's."""
+    if args.command == "rig":
+        return [args.window]
+    for name, values in getattr(args, "axes", []):
+        if name == "ssi_window":
+            return values
+    return [tables.window_of(model, getattr(args, "start", {}))]
+
+
+def warn_short_window(args, model):
+    """A warning on stderr when a horizon ends before the SSI's window is full."""
+    horizon = min(
+        h
+        for h in (
+            args.horizon,
+            getattr(args, "matrix_horizon", None),
+            getattr(args, "realization_horizon", None),
+        )
+        if h
+    )
+    window = max(ssi_windows(args, model))
+    if horizon < tables.ssi_full_at(window) - 1e-9:
+        print(
+            f"drillstring {args.command}: warning: a horizon of {horizon:g} s is shorter than "
+            f"the stick-slip index's {window:g} s window (full at t = "
+            f"{tables.ssi_full_at(window):g} s): the SSI is NaN in the tables and plots",
+            file=sys.stderr,
+        )
+
+
 def conversions(args, model):
     """The lines echoing each value given in another unit than the one used: 'name = 100 kN →
     100000 N'."""
@@ -381,6 +414,8 @@ def main(argv=None):
     model = None
     try:
         args, model = checked(args)
+        if args.command in ("run", "cases", "study", "sweep", "rig"):
+            warn_short_window(args, model)
         for line in conversions(args, model):
             print(line)
         module = COMMANDS[args.command][0] if args.command in COMMANDS else "modes"

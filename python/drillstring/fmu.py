@@ -341,10 +341,3 @@ def table(names, rows, t0, interval):
     out = {"time": t0 + interval * np.arange(len(rows))}
     out.update(zip(names, np.asarray(rows).T))
     return out
-
-
-def write_csv(path, columns):
-    """{name: array} (time first) as a CSV, the doubles written to round-trip."""
-    names = list(columns)
-    data = np.column_stack([columns[n] for n in names])
-    np.savetxt(path, data, delimiter=",", header=",".join(names), comments="", fmt="%.17g")

@@ -9,8 +9,7 @@ import pathlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import cases, study
-from .fmu import write_csv
+from . import cases, study, tables
 from .signal import RPM, half_peak_to_peak, spectrum
 
 STUDY_STEPS = [5e-4, 1e-4, 5e-5]  # s: the internal steps of the time-step study (paper §5.1)
@@ -108,9 +107,9 @@ def main(args, model):
         if done[run.key]["error"]:
             continue
         r = done[run.key]
-        write_csv(
-            out / f"case{name}.csv", {k: v for k, v in r.items() if isinstance(v, np.ndarray)}
-        )
+        arrays = {k: v for k, v in r.items() if isinstance(v, np.ndarray)}
+        window = tables.window_of(model, run.values)
+        tables.save_run(model, out / f"case{name}", arrays, window, args.format)
         results[name] = (r, profile(out, run), r["wall"])
         plot_case(name, r, out, skip)
 

@@ -17,8 +17,9 @@ import time
 import numpy as np
 from tqdm import tqdm
 
+from . import plots, tables
 from .fmu import Model
-from .signal import KN, RPM, rad_s, running_mean, stick_slip_index
+from .signal import KN, RPM, running_mean, stick_slip_index
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DRILLSTRING = ROOT / "Drillstring.fmu"
@@ -41,13 +42,14 @@ CONNECTIONS = [
 ]
 
 
-def steady_surface_torque(speed, fmu=DRILLSTRING):
-    """The string's surface torque in its steady start at top-drive speed `speed` (rad/s): what
-    the top drive carries at t = 0, so that the rig starts in steady drilling."""
+def steady_surface_torque(speed, fmu=DRILLSTRING, wob=None):
+    """The string's surface torque in its steady start at top-drive speed `speed` (rad/s) and
+    WOB setpoint `wob` (N; None: the FMU's): what the top drive carries at t = 0, so that the
+    rig starts in steady drilling."""
     model = Model(fmu)
     inst = model.instance("steady")
     try:
-        inst.start({"top_drive_speed": speed})
+        inst.start({"top_drive_speed": speed, **({} if wob is None else {"wob_setpoint": wob})})
         return inst.get("surface_torque")[0]
     finally:
         inst.free()
@@ -60,14 +62,18 @@ def steps(stop, step, label):
     return tqdm(range(n), desc=label, unit="step", leave=False) if label else range(n)
 
 
-def point(controller, speed, torque0):
-    """An operating point as the runners take it: {"Component.variable": value}."""
-    return {
+def point(controller, speed, torque0, wob=None):
+    """An operating point as the runners take it: {"Component.variable": value}; `wob`: the
+    Drillstring FMU's wob_setpoint (N), if not its default."""
+    values = {
         "TopDrive.controller": controller,
         "TopDrive.speed_setpoint": speed,
         "TopDrive.surface_torque": torque0,
         "Drillstring.top_drive_speed": speed,
     }
+    if wob is not None:
+        values["Drillstring.wob_setpoint"] = wob
+    return values
 
 
 def operating_point(ssp=SSP):
@@ -100,7 +106,7 @@ def run_fmpy(stop, step, values=None, ssp=SSP, label=None):
     """One rig run in fmpy.ssp from rig.ssp: its operating point, any of it replaced by `values`
     (as point() gives them)."""
     from fmpy.ssp import simulation as sim
-    from fmpy.ssp.ssd import Parameter, ParameterSet
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
     # fmpy.ssp 0.3.32 applies only the parameter set its caller passes, by dotted names, and none
     # of a Component's bindings; the set is built from those.
@@ -119,25 +125,45 @@ def run_fmpy(stop, step, values=None, ssp=SSP, label=None):
         else:
             set_value(component, name, value)
 
-    # It starts every connector at 0, so its first step would hold the string's top still and
-    # unload the drive (the 20 s bit-speed mean 12 % off). Each input connector starts at its
-    # bound value instead: what libcosim and Ecos pass it during initialization, from the
-    # connected output, to the rounding of the bound torque.
-    def instantiate_with_inputs(component, *args, **kwargs):
-        instantiate(component, *args, **kwargs)
-        for c in component.connectors:
-            if c.kind == "input":
-                c.value = values.get(f"{component.name}.{c.name}", c.value)
+    # It starts every connector at 0 and reads no start value for one, so its first step would
+    # hold the string's top still and unload the drive (the 20 s bit-speed mean 12 % off). Before
+    # the first step each connected input takes its partner's output after initialization
+    # instead: what libcosim and Ecos pass during initialization.
+    components, connections = {}, read_ssd(str(ssp)).system.connections
+    do_step = sim.do_step
 
-    sim.set_value, sim.instantiate_fmu = set_value_or_string, instantiate_with_inputs
+    def instantiate_kept(component, *args, **kwargs):
+        instantiate(component, *args, **kwargs)
+        components[component.name] = component
+
+    def do_step_fed(component, time, step_size):
+        if components:
+            feed_inputs(components, connections, sim.get_value)
+            components.clear()
+        do_step(component, time, step_size)
+
+    sim.set_value, sim.instantiate_fmu, sim.do_step = (
+        set_value_or_string,
+        instantiate_kept,
+        do_step_fed,
+    )
     try:
         r = sim.simulate_ssp(str(ssp), stop_time=stop, step_size=step, parameter_set=params)
     finally:
-        sim.set_value, sim.instantiate_fmu = set_value, instantiate
+        sim.set_value, sim.instantiate_fmu, sim.do_step = set_value, instantiate, do_step
     # fmpy.ssp's row at time t holds the outputs after the step from t; its loop, on a summed
     # time, may take one step more than stop/step.
     r = r[: round(stop / step)]
     return table(np.array([r[f"{fmu}.{name}"] for name, fmu in SIGNALS.items()]).T, step)
+
+
+def feed_inputs(components, connections, get_value):
+    """Each connection's input connector set to its output's value now (fmpy.ssp's components
+    and connections, by element and connector name)."""
+    for c in connections:
+        end = components[c.endElement]
+        (connector,) = (k for k in end.connectors if k.name == c.endConnector)
+        connector.value = get_value(components[c.startElement], c.startConnector)
 
 
 def run_libcosim(stop, step, values=None, config=OSP, label=None):
@@ -227,13 +253,12 @@ def run_reference(values, stop, step, label=None, fmus=None):
 MASTERS = {"libcosim": run_libcosim, "fmpy": run_fmpy, "ecos": run_ecos}
 
 
-def run(controller, rpm_value, stop, step, master, torque0=None, window=None, label=None):
-    """One controller's run at `rpm_value`; `window`: the FMU's ssi_window (s), if not its
-    default."""
-    speed = rad_s(rpm_value)
+def run(controller, speed, stop, step, master, torque0=None, window=None, label=None, wob=None):
+    """One controller's run at top-drive speed `speed` (rad/s) and WOB setpoint `wob` (N; None:
+    the FMU's); `window`: the FMU's ssi_window (s), if not its default."""
     if torque0 is None:
-        torque0 = steady_surface_torque(speed)
-    values = point(controller, speed, torque0)
+        torque0 = steady_surface_torque(speed, wob=wob)
+    values = point(controller, speed, torque0, wob)
     if window is not None:
         values["Drillstring.ssi_window"] = window
     return MASTERS[master](stop, step, values, label=label)
@@ -241,27 +266,31 @@ def run(controller, rpm_value, stop, step, master, torque0=None, window=None, la
 
 def ssi(r, window):
     """(the FMU's SSI at the end, the SSI of the bit speed's running 1 s mean), both over the
-    last `window` s."""
+    last `window` s; NaN when the run is too short for its window to be full."""
     t, w = r["time"], r["bit_angular_velocity"]
-    return r["stick_slip_index"][-1], stick_slip_index(*running_mean(t, w), window)
+    fmu_ssi = tables.ssi_at(r["stick_slip_index"][-1], t[-1], window)
+    return fmu_ssi, stick_slip_index(*running_mean(t, w), window)
 
 
-def main(a, model=None):
+def main(a, model):
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    torque0 = steady_surface_torque(rad_s(a.rpm), a.fmu)
+    speed, wob = a.top_drive_speed, a.wob_setpoint
+    wob_used = float(model.variables["wob_setpoint"].start) if wob is None else wob
+    torque0 = steady_surface_torque(speed, a.fmu, wob)
     print(
-        f"rig: {a.rpm:g} rpm, default WOB setpoint, {a.horizon:g} s, step {a.step:g} s, "
-        f"{a.master}; steady surface torque {torque0 * KN:.3f} kN·m",
+        f"rig: {speed * RPM:g} rpm, WOB setpoint {wob_used * KN:g} kN, {a.horizon:g} s, step "
+        f"{a.step:g} s, {a.master}; steady surface torque {torque0 * KN:.3f} kN·m",
         flush=True,
     )
     runs = {}
     for c in a.controllers:
         t0 = time.time()
-        runs[c] = run(c, a.rpm, a.horizon, a.step, a.master, torque0, a.window, label=c)
+        r = run(c, speed, a.horizon, a.step, a.master, torque0, a.window, label=c, wob=wob)
+        runs[c] = tables.honest(r, a.window)
         runs[c]["wall"] = time.time() - t0
         print(f"  {c}: {runs[c]['wall']:.0f} s wall", flush=True)
-        write_csv(out / "rig.csv", runs)  # each controller as it finishes
+        path = save(out / "rig", runs, model, a.window, a.format)  # each controller as it ends
     print(
         f"| controller | SSI, last {a.window:g} s | SSI of the 1 s mean | bit speed min–max "
         "(rpm) | surface torque mean, min–max (kN·m) | top speed min–max (rpm) | motor torque "
@@ -283,39 +312,60 @@ def main(a, model=None):
         if "stiff_pi" in ssis and c != "stiff_pi":
             raw, mean = (ssis[c][k] / ssis["stiff_pi"][k] for k in (0, 1))
             print(f"{c}: SSI {raw:.3f} of stiff_pi's, of the 1 s mean {mean:.3f}")
-    plot(runs, a, out / "rig.png", a.figure)
+    title = (
+        f"The rig at {speed * RPM:g} rpm, {wob_used * KN:g} kN WOB setpoint, {a.horizon:g} s: "
+        f"TopDrive controllers ({a.master}; {plots.scenario_label({})})"
+    )
+    plot(runs, a.window, title, out / "rig.png", a.figure)
+    print(f"wrote {path}")
     return 0
 
 
-def write_csv(path, runs):
-    with open(path, "w") as f:
-        names = ["time"] + [f"{c}.{s}" for c in runs for s in SIGNALS]
-        f.write(",".join(names) + "\n")
-        t = next(iter(runs.values()))["time"]
-        cols = [t] + [runs[c][s] for c in runs for s in SIGNALS]
-        for row in zip(*cols):
-            f.write(",".join(f"{x:.9g}" for x in row) + "\n")
+def save(stem, runs, model, window, fmt):
+    """The runs' signals side by side, CONTROLLER.SIGNAL, with their units."""
+    topdrive = Model(TOPDRIVE)
+    units = {
+        **tables.output_units(topdrive, [s for s, c in SIGNALS.items() if c == "TopDrive"]),
+        **tables.output_units(model, [s for s, c in SIGNALS.items() if c == "Drillstring"]),
+    }
+    columns = {"time": next(iter(runs.values()))["time"]}
+    columns.update({f"{c}.{s}": runs[c][s] for c in runs for s in SIGNALS})
+    return tables.write(
+        stem,
+        columns,
+        {k: units[k.rpartition(".")[2]] for k in columns},
+        {f"{c}.{tables.SSI}": tables.ssi_note(window) for c in runs},
+        fmt,
+    )
 
 
-def plot(runs, a, path, extra):
+def plot(runs, window, title, path, extra):
+    """Bit speed, surface torque and SSI per controller; one legend beside the panels."""
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    fig, ax = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
     for c, r in runs.items():
         t = r["time"]
         ax[0].plot(t, r["bit_angular_velocity"] * RPM, lw=0.8, label=c)
         ax[1].plot(t, r["surface_torque"] * KN, lw=0.8, label=c)
         ax[2].plot(t, r["stick_slip_index"], lw=1.0, label=c)
+    every = lambda k: np.concatenate([r[k] for r in runs.values()])  # noqa: E731
+    plots.set_limits(ax[0], every("bit_angular_velocity") * RPM, "rpm")
+    plots.set_limits(ax[1], every("surface_torque") * KN, "kN·m")
+    ax[2].set_ylim(*plots.ssi_limits(every("stick_slip_index")))
+    ax[2].axvspan(
+        0.0, min(tables.ssi_full_at(window), t[-1]), color="0.85", label="window filling: NaN"
+    )
+    ax[2].axhline(1.0, color="k", lw=0.8, ls=":", label="stick-slip boundary")
     ax[0].set_ylabel("bit speed (rpm)")
     ax[1].set_ylabel("surface torque (kN·m)")
-    ax[2].set_ylabel(f"stick-slip index ({a.window:g} s)")
+    ax[2].set_ylabel(f"stick-slip index ({window:g} s)")
     ax[2].set_xlabel("time (s)")
-    ax[0].set_title(
-        f"The rig at {a.rpm:g} rpm, 100 kN WOB setpoint: TopDrive controllers ({a.master})"
-    )
+    ax[0].set_title(title, fontsize=10)
     for x in ax:
         x.grid(alpha=0.3)
-        x.legend(loc="upper right", fontsize=8)
+    plots.legend_outside(ax[0], fontsize=8)
+    plots.legend_outside(ax[2], fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     if extra:

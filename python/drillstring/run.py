@@ -9,7 +9,8 @@ import matplotlib.pyplot as plt
 from fmpy.fmi1 import FMICallException
 from tqdm import tqdm
 
-from .fmu import Failed, write_csv
+from . import plots, tables
+from .fmu import Failed
 from .signal import KN, M_PER_H, MM, RPM
 
 # name of the plot, output, scale, unit
@@ -24,42 +25,60 @@ SIGNALS = [
 ]
 
 
-def plot(r, out, wob_setpoint, speed):
+def draw_ssi(ax, t, ssi, window):
+    """The stick-slip index where it is defined, the time its window fills shaded and said."""
+    ax.plot(t, ssi)
+    full = tables.ssi_full_at(window)
+    ax.axvspan(t[0], min(full, t[-1]), color="0.85", label=f"{window:g} s window filling: NaN")
+    ax.axhline(1.0, color="k", lw=0.8, ls=":", label="stick-slip boundary")
+    ax.set_ylim(*plots.ssi_limits(ssi))
+
+
+def plot(r, out, setpoint, window, title):
+    """OUT/default.png (six panels) and one PNG per signal; `r` with the SSI made honest."""
     t = r["time"]
-    fig, ax = plt.subplots(6, 1, figsize=(9, 15), sharex=True)
+    fig, ax = plt.subplots(6, 1, figsize=(10, 15), sharex=True)
     ax[0].plot(t, r["weight_on_bit"] * KN, label="weight on bit")
-    ax[0].axhline(wob_setpoint * KN, color="k", lw=0.8, ls="--", label="setpoint")
+    ax[0].axhline(setpoint["wob_setpoint"] * KN, color="k", lw=0.8, ls="--", label="setpoint")
+    plots.set_limits(ax[0], r["weight_on_bit"] * KN, "kN")
     ax[0].set_ylabel("WOB (kN)")
     ax[1].plot(t, r["rop"] * M_PER_H, label="ROP (last revolution)")
     ax[1].plot(t, r["feed_velocity"] * M_PER_H, lw=0.8, label="block feed")
+    plots.set_limits(ax[1], r["rop"] * M_PER_H, "m/h")
     ax[1].set_ylabel("ROP (m/h)")
     ax[2].plot(t, r["bit_angular_velocity"] * RPM, label="bit")
-    ax[2].axhline(speed * RPM, color="k", lw=0.8, ls="--", label="top drive")
+    ax[2].axhline(setpoint["top_drive_speed"] * RPM, color="k", lw=0.8, ls="--", label="top drive")
+    plots.set_limits(ax[2], r["bit_angular_velocity"] * RPM, "rpm")
     ax[2].set_ylabel("speed (rpm)")
-    ax[3].plot(t, r["stick_slip_index"])
+    draw_ssi(ax[3], t, r["stick_slip_index"], window)
     ax[3].set_ylabel("stick-slip index")
     ax[4].plot(t, r["bit_axial_velocity"] * MM)
+    plots.set_limits(ax[4], r["bit_axial_velocity"] * MM, "mm/s")
     ax[4].set_ylabel("bit axial velocity (mm/s)")
     ax[5].plot(t, r["surface_torque"] * KN, label="surface torque")
     ax[5].plot(t, r["torque_on_bit"] * KN, label="torque on bit")
+    plots.set_limits(ax[5], [*(r["surface_torque"] * KN), *(r["torque_on_bit"] * KN)], "kN·m")
     ax[5].set_ylabel("torque (kN·m)")
     ax[5].set_xlabel("time (s)")
     for a in ax:
         a.grid(True, alpha=0.3)
-        if a.get_legend_handles_labels()[0]:
-            a.legend(loc="upper right")
-    fig.suptitle(
-        "Drillstring FMU (the default scenario: Li et al. 2026 well, Case I, formation "
-        "law, autodriller, unless set otherwise)"
-    )
+        plots.legend_outside(a, fontsize=8)
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(out / "default.png", dpi=120)
     plt.close(fig)
     for name, col, scale, unit in SIGNALS:
-        f, a = plt.subplots(figsize=(8, 3))
-        a.plot(t, r[col] * scale)
+        f, a = plt.subplots(figsize=(9, 3.4))
+        label = name.replace("_", " ")
+        if col == tables.SSI:
+            draw_ssi(a, t, r[col], window)
+            plots.legend_outside(a, fontsize=8)
+        else:
+            a.plot(t, r[col] * scale)
+            plots.set_limits(a, r[col] * scale, unit)
+        a.set_title(f"{label}: {title}", fontsize=9)
         a.set_xlabel("time (s)")
-        a.set_ylabel(f"{name.replace('_', ' ')} ({unit})")
+        a.set_ylabel(f"{label} ({unit})")
         a.grid(True, alpha=0.3)
         f.tight_layout()
         f.savefig(out / f"{name}.png", dpi=110)
@@ -71,6 +90,7 @@ def main(args, model):
     out.mkdir(parents=True, exist_ok=True)
     started = time.time()
     start = args.start
+    window = tables.window_of(model, start)
     # The setpoints drawn as reference lines: the ones given, else the FMU's start values.
     setpoint = {
         n: float(start.get(n, model.variables[n].start))
@@ -80,7 +100,7 @@ def main(args, model):
         f"simulating {args.fmu} for {args.horizon:g} s: WOB setpoint "
         f"{setpoint['wob_setpoint'] * KN:g} kN, {setpoint['top_drive_speed'] * RPM:g} rpm"
     )
-    csv = out / "default.csv"
+    stem = out / "default"
     inst = model.instance("run")
     bar = tqdm(total=round(args.horizon / args.interval), unit="step")
     try:
@@ -90,17 +110,18 @@ def main(args, model):
         )
     except KeyboardInterrupt:
         if inst.partial is not None:
-            write_csv(csv, inst.partial)  # what was simulated, for a look
+            tables.save_run(model, stem, inst.partial, window, args.format)  # what was simulated
         raise
     except FMICallException as e:
         raise Failed(" | ".join([str(e)] + inst.errors()[-2:])) from None
     finally:
         bar.close()
         inst.close()
-    write_csv(csv, r)
-    plot(r, out, setpoint["wob_setpoint"], setpoint["top_drive_speed"])
+    path = tables.save_run(model, stem, r, window, args.format)
+    title = plots.title("Drillstring FMU", start, args.horizon)
+    plot(tables.honest(r, window), out, setpoint, window, title)
     print(
-        f"wrote {csv}, {out / 'default.png'} and per-signal plots in {out}/ "
+        f"wrote {path}, {out / 'default.png'} and per-signal plots in {out}/ "
         f"({time.time() - started:.1f} s wall)"
     )
     return 0

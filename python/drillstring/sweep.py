@@ -21,8 +21,8 @@ import pathlib
 
 import numpy as np
 
-from . import signal, study
-from .fmu import BadInput, parse_assignment
+from . import plots, signal, study, tables
+from .fmu import BadInput, Model, parse_assignment
 
 DT = 0.01
 RESULTS = [
@@ -34,6 +34,15 @@ RESULTS = [
 ]
 COLUMNS = RESULTS + ["error"]
 RECORDED = ["stick_slip_index", "rop", "surface_torque", "weight_on_bit", "max_contact_force"]
+# The results' units (SI, as the FMU's outputs) and what each is.
+UNITS = {
+    "stick_slip_index": "1",
+    "mean_rop": "m/s",
+    "mean_surface_torque": "N.m",
+    "mean_weight_on_bit": "N",
+    "max_contact_force": "N",
+    "error": "",
+}
 MAP_AXES = ("wob_setpoint", "top_drive_speed")
 
 
@@ -68,12 +77,6 @@ def check_horizon(horizon):
         raise BadInput(f"--horizon {horizon:g} s: shorter than two steps of {DT} s")
 
 
-def format_value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    return repr(v) if isinstance(v, float) else str(v)
-
-
 def grid(axes):
     """The points of the product of the axes, the first axis slowest, as dicts."""
     points = [{}]
@@ -83,19 +86,20 @@ def grid(axes):
 
 
 def point_key(values, horizon):
-    text = json.dumps([sorted((k, format_value(v)) for k, v in values.items()), horizon])
+    text = json.dumps([sorted((k, tables.cell(v)) for k, v in values.items()), horizon])
     return "point-" + hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def row_of(result, horizon):
-    """A point's result columns from its recorded outputs (NaN if it failed)."""
+def row_of(result, horizon, window):
+    """A point's result columns from its recorded outputs (NaN if it failed; the SSI NaN if the
+    horizon is too short for its `window` s to be full)."""
     if result["error"]:
         return dict({k: float("nan") for k in RESULTS}, error=result["error"])
     n = round(horizon / DT)
     rec = {k: result[k][: n + 1] for k in RECORDED}  # a cached longer run, cut at the horizon
     last = slice(n // 2 + 1, n + 1)  # the samples at t > horizon/2
     return {
-        "stick_slip_index": float(rec["stick_slip_index"][n]),
+        "stick_slip_index": tables.ssi_at(float(rec["stick_slip_index"][n]), horizon, window),
         "mean_rop": float(np.mean(rec["rop"][last])),
         "mean_surface_torque": float(np.mean(rec["surface_torque"][last])),
         "mean_weight_on_bit": float(np.mean(rec["weight_on_bit"][last])),
@@ -104,13 +108,17 @@ def row_of(result, horizon):
     }
 
 
-def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress=True):
+def sweep(
+    fmu, axes, start, horizon, out, scheduler=None, workers=None, progress=True, fmt="parquet"
+):
     """Runs the grid of `axes` ([(name, values)]) with the fixed `start` values and writes
-    DIR/sweep.csv and the plots. Returns (rows, maps): rows are dicts with the axis values and
-    COLUMNS, in grid order; maps are what ssi_map.png shows (see plot_map)."""
+    DIR/sweep.parquet (or .csv, `fmt`) and the plots. Returns (rows, maps): rows are dicts with
+    the axis values and COLUMNS, in grid order; maps are what ssi_map.png shows (see
+    plot_map)."""
     check_horizon(horizon)
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    model = Model(fmu)
     points = grid(axes)
     names = [n for n, _ in axes]
     runs = [
@@ -119,6 +127,8 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
         )
         for p in points
     ]
+    windows = [tables.window_of(model, r.values) for r in runs]
+    units, notes = columns_meta(model, names, horizon, windows)
     index = {r.key: i for i, r in enumerate(runs)}
     rows = [None] * len(runs)
     stats = {"cpu": 0.0}
@@ -126,12 +136,13 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
     with open(out / "points_done.csv", "w", newline="") as done_file:
         done = csv.writer(done_file)
         done.writerow(names + COLUMNS)
+        done.writerow([tables.unit_cell(n, units, notes) for n in names + COLUMNS])
 
         def finished(run, result):
             i = index[run.key]
-            rows[i] = dict(points[i], **row_of(result, horizon))
+            rows[i] = dict(points[i], **row_of(result, horizon, windows[i]))
             stats["cpu"] += result["cpu"]
-            done.writerow(csv_row(names, rows[i]))
+            done.writerow([tables.cell(rows[i][k]) for k in names + COLUMNS])
             done_file.flush()
 
         study.run_all(fmu, runs, out / "runs", scheduler, workers, progress, finished)
@@ -140,23 +151,40 @@ def sweep(fmu, axes, start, horizon, out, scheduler=None, workers=None, progress
             f"{len(rows)} points, {sum(1 for r in rows if r['error'])} failed; "
             f"{stats['cpu']:.1f} s CPU in the points"
         )
-    write_csv(out / "sweep.csv", names, rows)
-    maps = plot_map(axes, rows, out / "ssi_map.png")
+    columns = {k: [r[k] for r in rows] for k in names + COLUMNS}
+    path = tables.write(out / "sweep", columns, units, notes, fmt)
+    # The scenario the titles name: the fixed one, or each panel's when it is an axis.
+    fixed = dict(start, config_file="(per panel)") if "config_file" in names else start
+    heading = plots.title("SSI at the horizon, WOB × rpm", fixed, horizon)
+    maps = []
+    if plots.map_kind(axes, MAP_AXES) == "map":
+        maps = plot_map(axes, rows, out / "ssi_map.png", heading=heading)
+    elif plots.map_kind(axes, MAP_AXES) == "line":
+        # One value of speed or WOB: a map of it would be one empty row; the results as lines.
+        varying = max(MAP_AXES, key=lambda a: len(set(dict(axes)[a])))
+        others = [n for n in names if n != varying]
+        plot_line(varying, rows, out / "ssi_map.png", others, plots.title("Sweep", fixed, horizon))
     if len(axes) == 1:
-        plot_line(axes[0][0], rows, out / f"sweep_{axes[0][0]}.png")
+        plot_line(
+            names[0], rows, out / f"sweep_{names[0]}.png", [], plots.title("Sweep", fixed, horizon)
+        )
+    if progress:
+        print(f"results in {path}")
     return rows, maps
 
 
-def write_csv(path, names, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(names + COLUMNS)
-        for r in rows:
-            w.writerow(csv_row(names, r))
-
-
-def csv_row(names, row):
-    return [format_value(row[k]) for k in names + COLUMNS]
+def columns_meta(model, names, horizon, windows):
+    """The units of a sweep's columns (an axis in its variable's unit) and their notes."""
+    units = {
+        n: (model.variables[n].unit or "1") if model.variables[n].type == "Real" else ""
+        for n in names
+    }
+    units.update(UNITS)
+    notes = {
+        "stick_slip_index": f"the FMU's at the horizon; {tables.ssi_note(max(windows))}",
+        **{k: f"over t > horizon/2 = {horizon / 2:g} s" for k in RESULTS[1:]},
+    }
+    return units, notes
 
 
 # --- plots ----------------------------------------------------------------------------------
@@ -165,31 +193,31 @@ def csv_row(names, row):
 def _label(name, value):
     if name == "config_file":
         return f"config_file = {os.path.basename(value) or '(embedded)'}"
-    return f"{name} = {format_value(value)}"
+    return f"{name} = {tables.cell(value)}"
 
 
-def plot_map(axes, rows, path, titles=None):
+def plot_map(axes, rows, path, titles=None, heading=None):
     """The WOB × rpm stick-slip map when two axes are wob_setpoint and top_drive_speed: SSI as
     colour, the boundary SSI = 1 as a contour, one panel per value of the other axes. Returns
     [(panel title, rpm values, kN values, SSI grid [wob, rpm])] as plotted (NaN for a failed
-    point), or [] without those axes."""
+    point, or one whose horizon is shorter than its SSI window)."""
     import matplotlib.pyplot as plt
     from matplotlib.colors import TwoSlopeNorm
 
     names = [n for n, _ in axes]
-    if not all(a in names for a in MAP_AXES):
-        return []
     vals = dict(axes)
     wob = np.array(sorted(set(vals["wob_setpoint"])), dtype=float)
     tds = np.array(sorted(set(vals["top_drive_speed"])), dtype=float)
     others = [n for n in names if n not in MAP_AXES]
-    panels = {}
+    panels, failed = {}, {}
     for r in rows:
         key = tuple(r[n] for n in others)
         z = panels.setdefault(key, np.full((len(wob), len(tds)), np.nan))
+        bad = failed.setdefault(key, np.zeros(z.shape, dtype=bool))
         i = np.searchsorted(wob, r["wob_setpoint"])
         j = np.searchsorted(tds, r["top_drive_speed"])
         z[i, j] = r["stick_slip_index"]
+        bad[i, j] = bool(r["error"])
     finite = [z[np.isfinite(z)] for z in panels.values()]
     top = max([1.5] + [float(f.max()) for f in finite if f.size])
     norm = TwoSlopeNorm(vmin=0.0, vcenter=1.0, vmax=top)
@@ -220,7 +248,7 @@ def plot_map(axes, rows, path, titles=None):
                     ax.text(
                         x[j],
                         y[i],
-                        "failed" if not ok[i, j] else f"{z[i, j]:.2f}",
+                        cell_text(z[i, j], failed[key][i, j]),
                         ha="center",
                         va="center",
                         fontsize=7,
@@ -230,13 +258,22 @@ def plot_map(axes, rows, path, titles=None):
         ax.set_title(title, fontsize=10)
         maps.append((title, x, y, z))
     fig.colorbar(mesh, ax=axs[0].tolist(), label="stick-slip index (ω_max − ω_min)/(2 ω_mean)")
+    if heading:
+        fig.suptitle(heading)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return maps
 
 
-def plot_line(name, rows, path):
-    """The results against a single axis."""
+def cell_text(ssi, failed):
+    """A map cell's text: the SSI, or why there is none."""
+    if failed:
+        return "failed"
+    return "n/a" if np.isnan(ssi) else f"{ssi:.2f}"
+
+
+def plot_line(name, rows, path, group, heading):
+    """The results against the axis `name`, one line per value of the axes in `group`."""
     import matplotlib.pyplot as plt
 
     scale, unit = {"top_drive_speed": (signal.RPM, "rpm"), "wob_setpoint": (signal.KN, "kN")}.get(
@@ -252,20 +289,37 @@ def plot_line(name, rows, path):
         ("mean_weight_on_bit", signal.KN, "mean WOB (kN)"),
         ("max_contact_force", signal.KN, "max contact force (kN)"),
     ]
-    fig, axs = plt.subplots(1, len(panels), figsize=(19, 3.6), constrained_layout=True)
+    lines = {}
+    for k, r in enumerate(rows):
+        lines.setdefault(tuple(r[n] for n in group), []).append(k)
+    fig, axs = plt.subplots(1, len(panels), figsize=(19, 3.9), constrained_layout=True)
     for ax, (col, s, label) in zip(axs, panels):
-        ax.plot(x, [r[col] * s for r in rows], "o-")
+        for key, ks in lines.items():
+            legend = ", ".join(_label(n, v) for n, v in zip(group, key))
+            ax.plot([x[k] for k in ks], [rows[k][col] * s for k in ks], "o-", label=legend)
         ax.set_ylabel(label)
         ax.set_xlabel(f"{name} ({unit})" if unit else name)
         if not numeric:
             ax.set_xticks(x, [_label(name, v).split(" = ")[1] for v in xs], rotation=30)
         if col == "stick_slip_index":
             ax.axhline(1.0, color="k", lw=0.8, ls="--")
+            ax.set_ylim(*plots.ssi_limits([r[col] for r in rows]))
+    if group:
+        axs[0].legend(fontsize=7)
+    fig.suptitle(heading)
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
 def main(args, model=None):
-    sweep(args.fmu, args.axes, args.start, args.horizon, args.out, args.scheduler, args.workers)
-    print(f"results in {pathlib.Path(args.out) / 'sweep.csv'}")
+    sweep(
+        args.fmu,
+        args.axes,
+        args.start,
+        args.horizon,
+        args.out,
+        args.scheduler,
+        args.workers,
+        fmt=args.format,
+    )
     return 0

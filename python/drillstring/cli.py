@@ -8,13 +8,13 @@ and status 1. Ctrl-C ends it with status 130; what finished is on disk.
 """
 
 import argparse
-import difflib
 import importlib
 import re
 import sys
 
 from . import tables
 from .cases import CASES as PAPER_CASES
+from .errors import near, not_one_of
 from .fmu import BadInput, Failed, Model
 from .rig import CONTROLLERS
 from .units import option
@@ -33,16 +33,6 @@ FMPY_FIRST_STEP = (
     "output after initialization instead, as libcosim and Ecos do, so all three masters take "
     "the same first step"
 )
-
-
-def near(name, choices):
-    """'; did you mean X?' for the choices nearest `name`, or ''."""
-    close = difflib.get_close_matches(name, choices, n=3, cutoff=0.5)
-    return f"; did you mean {' or '.join(close)}?" if close else ""
-
-
-def not_one_of(name, choices):
-    return f"{name!r} is not one of {', '.join(choices)}{near(name, choices)}"
 
 
 def one_of(choices):

@@ -1,4 +1,7 @@
-"""The two ways a command ends early: bad input (status 2) and a failed run (status 1)."""
+"""The two ways a command ends early (bad input: status 2; a failed run: status 1), and the
+names a bad name may have meant."""
+
+import difflib
 
 
 class BadInput(ValueError):
@@ -7,3 +10,13 @@ class BadInput(ValueError):
 
 class Failed(RuntimeError):
     """A run the FMU refused or could not complete: one line, the FMU's own reason."""
+
+
+def near(name, choices):
+    """'; did you mean X?' for the choices nearest `name`, or ''."""
+    close = difflib.get_close_matches(name, choices, n=3)
+    return f"; did you mean {' or '.join(close)}?" if close else ""
+
+
+def not_one_of(name, choices):
+    return f"{name!r} is not one of {', '.join(choices)}{near(name, choices)}"

@@ -5,7 +5,6 @@ Every command and the FMU tests go through this module; fmpy's FMU2Slave is the 
 """
 
 import ctypes
-import difflib
 import json
 import math
 import pathlib
@@ -22,7 +21,7 @@ import numpy as np
 from fmpy import fmi1, fmi2
 
 from . import units
-from .errors import BadInput, Failed  # noqa: F401 (the commands take them from here)
+from .errors import BadInput, Failed, near  # noqa: F401 (the commands take them from here)
 
 SETTABLE = ("input", "parameter")
 
@@ -78,8 +77,7 @@ class Model:
         if var is not None and var.causality in SETTABLE:
             return var
         known = [v.name for v in self.md.modelVariables if v.causality in SETTABLE]
-        near = difflib.get_close_matches(name, known, n=3)
-        hint = f"; did you mean {', '.join(near)}?" if near else ""
+        hint = near(name, known)
         what = f"is an {var.causality}, not settable" if var is not None else "is not a variable"
         raise BadInput(f"{option}: {name!r} {what} of {self.path.name}{hint}")
 

@@ -98,7 +98,7 @@ def test_ztorque_at_least_halves_the_stick_slip_of_the_stiff_pi(torque0):
     docs/convergence.md). The FMU's SSI is also checked against the recorded bit speed's."""
     raw, mean = {}, {}
     for c in ("stiff_pi", "ztorque"):
-        r = rig.run(c, 30.0, 25.0, 0.01, "libcosim", torque0, window=10.0)
+        r = rig.run(c, rad_s(30), 25.0, 0.01, "libcosim", torque0, window=10.0)
         t, w = r["time"], r["bit_angular_velocity"]
         raw[c], mean[c] = rig.ssi(r, 10.0)
         # The FMU's index (over every internal step) is the recorded bit speed's (every 0.01 s):

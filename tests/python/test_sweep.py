@@ -19,6 +19,9 @@ from drillstring.fmu import Instance
 
 H = 1.5  # s: the short string at these points runs ~0.2-0.6 wall s per simulated s
 AXES = [("wob_setpoint", [80e3, 120e3]), ("top_drive_speed", [6.0, 9.0])]
+# A stick-slip window that is full within the horizons here (1 s and H; with the FMU's 20 s
+# every SSI would be NaN).
+START = {"config_file": str(SHORT), "ssi_window": 0.5}
 
 
 def reference(fmu_path, values, horizon):
@@ -44,16 +47,15 @@ def reference(fmu_path, values, horizon):
 
 
 def read_csv(path):
+    """The rows of a sweep CSV as text, the units row (the first after the header) left out."""
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(f))[1:]
 
 
 @pytest.fixture(scope="module")
 def result(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep")
-    rows, maps = sweep.sweep(
-        fmu_path, AXES, {"config_file": str(SHORT)}, H, out, workers=2, progress=False
-    )
+    rows, maps = sweep.sweep(fmu_path, AXES, START, H, out, workers=2, progress=False, fmt="csv")
     return out, rows, maps
 
 
@@ -70,7 +72,7 @@ def test_two_by_two_on_two_workers_equals_serial_fmpy_runs(result, fmu_path):
     for row, c in zip(rows, csv_rows):
         assert row["error"] == "" and c["error"] == ""
         point = {
-            "config_file": str(SHORT),
+            **START,
             "wob_setpoint": row["wob_setpoint"],
             "top_drive_speed": row["top_drive_speed"],
         }
@@ -119,7 +121,7 @@ def test_a_repeated_sweep_comes_from_the_cache(result, fmu_path):
     again, _ = sweep.sweep(
         fmu_path,
         AXES,
-        {"config_file": str(SHORT)},
+        START,
         H,
         out,
         scheduler="tcp://127.0.0.1:9",
@@ -182,7 +184,7 @@ def test_a_cluster_without_the_package_runs_the_sweep(result, fmu_path, schedule
     again, _ = sweep.sweep(
         fmu_path,
         AXES,
-        {"config_file": str(SHORT)},
+        START,
         H,
         tmp_path / "out",
         scheduler=scheduler,
@@ -196,8 +198,10 @@ def test_failed_point_is_recorded_and_the_others_complete(fmu_path, tmp_path):
     to the engine: the FMU refuses it (fmi2Error), its row says why, the points before and
     after it match fmpy."""
     axes = [("friction_coefficient", [0.15, -0.1, 0.25])]
-    start = {"config_file": str(SHORT), "bit_law": "formation", "autodriller": True}
-    rows, _ = sweep.sweep(fmu_path, axes, start, 1.0, tmp_path, workers=1, progress=False)
+    start = {**START, "bit_law": "formation", "autodriller": True}
+    rows, _ = sweep.sweep(
+        fmu_path, axes, start, 1.0, tmp_path, workers=1, progress=False, fmt="csv"
+    )
     assert [r["error"] != "" for r in rows] == [False, True, False]
     rows = read_csv(tmp_path / "sweep.csv")
     assert [r["friction_coefficient"] for r in rows] == ["0.15", "-0.1", "0.25"]
@@ -208,7 +212,7 @@ def test_failed_point_is_recorded_and_the_others_complete(fmu_path, tmp_path):
         ref = reference(
             fmu_path,
             {
-                "config_file": str(SHORT),
+                **START,
                 "bit_law": "formation",
                 "friction_coefficient": float(r["friction_coefficient"]),
             },
@@ -255,7 +259,7 @@ def test_an_interrupted_study_keeps_what_finished(fmu_path, tmp_path):
 def run_one(inst, values, horizon):
     run = study.Run("one", values, horizon, sweep.DT, tuple(sweep.RECORDED))
     result = study.simulate(inst, run)
-    return sweep.row_of(result, horizon), result
+    return sweep.row_of(result, horizon, 20.0), result  # the FMU's ssi_window: the SSI is NaN
 
 
 def test_bad_string_value_gives_an_error_row(md, unzipped):

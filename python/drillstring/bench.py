@@ -7,12 +7,13 @@ and the whole fmpy.simulate_fmu run (start-up, stepping, fmpy's recording). CPU 
 process's own, the figure to trust on a loaded machine.
 """
 
-import csv
 import pathlib
 import time
 
 import fmpy
 from tqdm import tqdm
+
+from . import tables
 
 
 def stepped(model, start, horizon, dt):
@@ -53,8 +54,8 @@ def main(args, model):
         rows.append([dt, setup, stepping / args.horizon, cpu / args.horizon, total])
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "bench.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["step_s", "startup_s", "wall_per_s", "cpu_per_s", "simulate_fmu_s"])
-        w.writerows(rows)
+    names = ["step", "startup", "wall_per_s", "cpu_per_s", "simulate_fmu"]
+    # wall and CPU seconds per simulated second: a pure number
+    units = dict(zip(names, ["s", "s", "1", "1", "s"]))
+    tables.write(out / "bench", dict(zip(names, zip(*rows))), units)
     return 0

@@ -9,7 +9,6 @@ after the warm-up and at the end. The FMU tests (tests/python/test_reliability.p
 functions with shorter runs.
 """
 
-import csv
 import ctypes
 import math
 import pathlib
@@ -17,6 +16,7 @@ import time
 
 from tqdm import tqdm
 
+from . import tables
 from .cases import SHORT
 from .fmu import Instance
 from .signal import RPM, rad_s
@@ -159,13 +159,12 @@ def growth(samples, unit):
     return line
 
 
-def write_samples(out, unit, samples):
-    """The memory samples as OUT/soak.csv."""
+def write_samples(out, at, samples):
+    """The memory samples as OUT/soak.csv: `at` is "t" (simulated s) or "cycle"."""
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "soak.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow([unit, "vmrss_kib", "heap_kib"])
-        w.writerows(samples)
+    names = [at, "vmrss", "heap"]
+    units = {at: "s" if at == "t" else "1", "vmrss": "KiB", "heap": "KiB"}
+    tables.write(out / "soak", dict(zip(names, zip(*samples))), units)
 
 
 def main(args, model):
@@ -214,7 +213,7 @@ def main(args, model):
         f"{r['wall']:.1f} s wall ({r['wall'] / seconds:.3f} wall s per simulated s)"
     )
     print(growth(r["rss"], "s"))
-    write_samples(out, "t_s", r["rss"])
+    write_samples(out, "t", r["rss"])
     print(f"non-finite outputs: {r['nonfinite']}")
     print(
         f"hole depth {r['first']['hole_depth']:.4f} m -> {r['last']['hole_depth']:.4f} m; "

@@ -4,12 +4,13 @@ writes Parquet by default, its one-speed map drawn as lines."""
 
 import math
 
+import fmpy
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
 from conftest import SHORT
-from drillstring import sweep, tables
+from drillstring import cli, sweep, tables
 
 COLUMNS = {
     "time": np.arange(5) * 0.01,
@@ -73,3 +74,19 @@ def test_a_sweep_writes_parquet_and_one_speed_as_lines(fmu_path, tmp_path):
     np.testing.assert_array_equal(columns["mean_rop"], [r["mean_rop"] for r in rows])
     assert list(columns["error"]) == ["", ""]
     assert not (tmp_path / "sweep.csv").exists()
+
+
+def test_run_writes_parquet_with_fmpys_values_and_the_fmus_units(fmu_path, tmp_path, md):
+    """`drillstring run --format parquet`: fmpy.simulate_fmu's outputs at the same points, bit
+    for bit, each field with the unit modelDescription.xml declares."""
+    argv = ["run", "--fmu", fmu_path, "--horizon", "0.1", "--scenario", str(SHORT)]
+    assert cli.main([*argv, "--format", "parquet", "--out", str(tmp_path)]) == 0
+    columns, units, notes = tables.read(tmp_path / "default.parquet")
+    ref = fmpy.simulate_fmu(
+        fmu_path, stop_time=0.1, output_interval=0.01, start_values={"config_file": str(SHORT)}
+    )
+    declared = {v.name: v.unit for v in md.modelVariables if v.causality == "output"}
+    for name in ("time", "bit_angular_velocity", "weight_on_bit", "surface_torque", "hook_load"):
+        np.testing.assert_array_equal(columns[name], ref[name], err_msg=name)
+        assert units[name] == declared.get(name, "s"), name
+    assert np.all(np.isnan(columns[tables.SSI])) and tables.SSI in notes

@@ -1,10 +1,13 @@
 """The `drillstring` command: one subcommand per thing a user runs.
 
 Every subcommand that runs the FMU takes the same --fmu (the Drillstring FMU), --out (the
-directory it writes to) and --horizon (simulated seconds of each run). Bad input (an unknown
-variable, a value outside its min/max, a missing FMU, an unreadable scenario) ends it with one
-line and exit status 2, before any FMU or cluster starts; a run the FMU refuses, with one line
-and status 1. Ctrl-C ends it with status 130; what finished is on disk.
+directory it writes to) and --horizon (simulated time of each run). Numbers may carry units
+(units.py); each converted one is echoed as used. Bad input (an unknown name of any kind, with
+the valid choices and the nearest, a value of the wrong dimension or outside its min/max, a
+duration that is not positive, a step longer than the horizon, a missing FMU, an unreadable
+scenario) ends it with one line and exit status 2, before any FMU, cluster or co-simulation
+engine starts; a run the FMU refuses, with one line and status 1. Ctrl-C ends it with status
+130; what finished is on disk.
 """
 
 import argparse

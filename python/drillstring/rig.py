@@ -325,6 +325,7 @@ def save(stem, runs, model, window, fmt):
     """The runs' signals side by side, CONTROLLER.SIGNAL, with their units."""
     topdrive = Model(TOPDRIVE)
     units = {
+        "time": "s",
         **tables.output_units(topdrive, [s for s, c in SIGNALS.items() if c == "TopDrive"]),
         **tables.output_units(model, [s for s, c in SIGNALS.items() if c == "Drillstring"]),
     }

@@ -39,8 +39,8 @@ def half_peak_to_peak(t, x, skip=0.0):
 def stick_slip_index(t, w, window):
     """(max − min)/(2 mean) of w over the last `window` seconds of t: the FMU's definition, for
     a signal the FMU does not see (e.g. a running mean of its bit speed); NaN if t spans less
-    than the window."""
-    if t[-1] - t[0] < window - 1e-9:
+    than the window (a running mean of a run shorter than its width has no samples)."""
+    if len(t) == 0 or t[-1] - t[0] < window - 1e-9:
         return float("nan")
     m = t >= t[-1] - window + 1e-9
     return (w[m].max() - w[m].min()) / (2.0 * w[m].mean())

@@ -5,7 +5,8 @@ stick-slip boundary), legends beside the axes, not over the curves.
 
 Minimum spans (half the y-range around the signal's mean, in the plots' units): bit and top
 speed ±5 rpm, torques ±1 kN·m, WOB ±5 kN, ROP ±2 m/h, bit axial velocity ±1 mm/s. A signal
-wider than its minimum is shown whole, with 5 % margins.
+wider than its minimum is shown whole, with 5 % margins; one that is never negative is not
+drawn below 0.
 """
 
 import math
@@ -27,8 +28,9 @@ MARGIN = 0.05
 
 def limits(values, unit):
     """(bottom, top) of a y-axis for `values` drawn in `unit`: the data and at least
-    MIN_HALF_SPAN[unit] either side of their mean, with margins; None when nothing is finite
-    (matplotlib's default)."""
+    MIN_HALF_SPAN[unit] either side of their mean, with margins, and not below 0 for data that
+    are not (a force, a speed that never reverses); None when nothing is finite (matplotlib's
+    default)."""
     x = np.asarray(values, dtype=float)
     x = x[np.isfinite(x)]
     if x.size == 0:
@@ -37,7 +39,10 @@ def limits(values, unit):
     mean = float(x.mean())
     lo, hi = min(float(x.min()), mean - half), max(float(x.max()), mean + half)
     pad = MARGIN * (hi - lo) if hi > lo else max(abs(mean), 1.0) * MARGIN
-    return lo - pad, hi + pad
+    bottom = lo - pad
+    if x.min() >= 0.0:
+        bottom = max(bottom, 0.0)
+    return bottom, hi + pad
 
 
 def ssi_limits(values):

@@ -190,9 +190,16 @@ def columns_meta(model, names, horizon, windows):
 # --- plots ----------------------------------------------------------------------------------
 
 
+# The axes shown in field units in the plots: (scale from SI, unit).
+FIELD = {"top_drive_speed": (signal.RPM, "rpm"), "wob_setpoint": (signal.KN, "kN")}
+
+
 def _label(name, value):
     if name == "config_file":
         return f"config_file = {os.path.basename(value) or '(embedded)'}"
+    if name in FIELD and isinstance(value, float):
+        scale, unit = FIELD[name]
+        return f"{name} = {value * scale:.4g} {unit}"
     return f"{name} = {tables.cell(value)}"
 
 
@@ -276,27 +283,26 @@ def plot_line(name, rows, path, group, heading):
     """The results against the axis `name`, one line per value of the axes in `group`."""
     import matplotlib.pyplot as plt
 
-    scale, unit = {"top_drive_speed": (signal.RPM, "rpm"), "wob_setpoint": (signal.KN, "kN")}.get(
-        name, (1.0, "")
-    )
+    scale, unit = FIELD.get(name, (1.0, ""))
     xs = [r[name] for r in rows]
     numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in xs)
     x = [v * scale for v in xs] if numeric else list(range(len(xs)))
     panels = [
-        ("stick_slip_index", 1.0, "SSI"),
-        ("mean_rop", signal.M_PER_H, "mean ROP (m/h)"),
-        ("mean_surface_torque", signal.KN, "mean surface torque (kN·m)"),
-        ("mean_weight_on_bit", signal.KN, "mean WOB (kN)"),
-        ("max_contact_force", signal.KN, "max contact force (kN)"),
+        ("stick_slip_index", 1.0, "1", "SSI"),
+        ("mean_rop", signal.M_PER_H, "m/h", "mean ROP (m/h)"),
+        ("mean_surface_torque", signal.KN, "kN·m", "mean surface torque (kN·m)"),
+        ("mean_weight_on_bit", signal.KN, "kN", "mean WOB (kN)"),
+        ("max_contact_force", signal.KN, "kN", "max contact force (kN)"),
     ]
     lines = {}
     for k, r in enumerate(rows):
         lines.setdefault(tuple(r[n] for n in group), []).append(k)
     fig, axs = plt.subplots(1, len(panels), figsize=(19, 3.9), constrained_layout=True)
-    for ax, (col, s, label) in zip(axs, panels):
+    for ax, (col, s, y_unit, label) in zip(axs, panels):
         for key, ks in lines.items():
             legend = ", ".join(_label(n, v) for n, v in zip(group, key))
             ax.plot([x[k] for k in ks], [rows[k][col] * s for k in ks], "o-", label=legend)
+        plots.set_limits(ax, [r[col] * s for r in rows], y_unit)
         ax.set_ylabel(label)
         ax.set_xlabel(f"{name} ({unit})" if unit else name)
         if not numeric:
@@ -304,8 +310,8 @@ def plot_line(name, rows, path, group, heading):
         if col == "stick_slip_index":
             ax.axhline(1.0, color="k", lw=0.8, ls="--")
             ax.set_ylim(*plots.ssi_limits([r[col] for r in rows]))
-    if group:
-        axs[0].legend(fontsize=7)
+    if group:  # below the panels, where it covers no point
+        fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", fontsize=8)
     fig.suptitle(heading)
     fig.savefig(path, dpi=110)
     plt.close(fig)

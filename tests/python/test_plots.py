@@ -23,11 +23,22 @@ def test_a_small_wobble_is_not_zoomed_into_a_swing():
 
 
 def test_a_wide_signal_is_shown_whole():
-    """Stick-slip, 1.7-93 rpm: the data with 5 % margins (the ±5 rpm minimum is inside it)."""
+    """Stick-slip, 1.7-93 rpm: the data with 5 % margins (the ±5 rpm minimum is inside it), the
+    bottom one at 0 (the bit does not turn back); a signed signal keeps both margins."""
     w = np.array([1.7, 40.0, 93.0, np.nan])
     pad = 0.05 * (93.0 - 1.7)
-    assert plots.limits(w, "rpm") == pytest.approx((1.7 - pad, 93.0 + pad))
+    assert plots.limits(w, "rpm") == pytest.approx((0.0, 93.0 + pad))
+    v = np.array([-6.0, 12.0])
+    assert plots.limits(v, "mm/s") == pytest.approx((-6.0 - 0.9, 12.0 + 0.9))
     assert plots.limits([np.nan, np.nan], "rpm") is None
+
+
+def test_a_quantity_that_is_never_negative_is_not_drawn_below_zero():
+    """A contact force of 0.48-0.50 kN: from 0 to the mean + 5 kN (+5 % of the span)."""
+    f = np.array([0.484, 0.492, 0.499])
+    top = f.mean() + 5.0 + 0.05 * 10.0
+    assert plots.limits(f, "kN") == pytest.approx((0.0, top))
+    assert plots.limits(-f, "kN")[0] < -5.0  # a signed one keeps its span
 
 
 def test_the_ssi_axis_reaches_the_stick_slip_boundary():

@@ -219,8 +219,8 @@ def parser():
             type=SECONDS,
             default=horizon,
             required=horizon is None and name != "import",
-            help="simulated time of each run (s)"
-            + ("" if horizon is None else " (default: %(default)s)"),
+            help="simulated time of each run (s"
+            + (")" if horizon is None else "; default: %(default)s)"),
         )
         for flag, kwargs in options:
             p.add_argument(flag, **kwargs)

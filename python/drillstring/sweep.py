@@ -318,7 +318,9 @@ def plot_line(name, rows, path, group, heading):
 
 
 def main(args, model=None):
-    sweep(
+    """Status 1 when every point failed (nothing was mapped), else 0: a failed point among
+    others is a result (its row says why)."""
+    rows, _ = sweep(
         args.fmu,
         args.axes,
         args.start,
@@ -328,4 +330,4 @@ def main(args, model=None):
         args.workers,
         fmt=args.format,
     )
-    return 0
+    return 1 if all(r["error"] for r in rows) else 0

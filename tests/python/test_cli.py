@@ -351,3 +351,12 @@ def test_help_says_the_bare_units_and_fmpy_first_step():
     assert "a bare number in rpm" in rig_help and "a bare number in kN" in rig_help
     assert "fmpy.ssp feeds every connected input 0 on the first step" in rig_help
     assert "SI unit" in " ".join(subparsers["run"].format_help().split())
+
+
+def test_a_sweep_whose_points_all_fail_exits_1(fmu_path, tmp_path, capsys):
+    """A bit law the FMU refuses at every point (a String it checks itself): status 1."""
+    argv = ["sweep", "--fmu", fmu_path, "--horizon", "0.05", "--scenario", str(SHORT)]
+    argv += ["--axis", "bit_law=granite,basalt", "--workers", "1", "--out", str(tmp_path)]
+    assert cli.main(argv) == 1
+    columns, _, _ = tables.read(tmp_path / "sweep.parquet")
+    assert all("is not one of" in e for e in columns["error"]), columns["error"]

@@ -488,6 +488,9 @@ model_constants! {
     "limits.memory_budget" => MEMORY_BUDGET: limits.memory_budget;
 }
 
+/// Scenario keys of earlier versions that are FMI inputs now, and the input: refused by name.
+const INPUT_KEYS: &[(&str, &str)] = &[("feed.autodriller", "autodriller")];
+
 /// The model constant an FMI parameter of this name sets, if it is one.
 pub fn model_constant(parameter: &str) -> Option<&'static ModelConstant> {
     MODEL_CONSTANTS.iter().find(|m| m.parameter == parameter)
@@ -499,11 +502,15 @@ fn refuse_parameter_keys(text: &str) -> Result<(), Error> {
     let Ok(serde_json::Value::Object(top)) = serde_json::from_str(text) else {
         return Ok(());
     };
-    for &ModelConstant { key, parameter, .. } in MODEL_CONSTANTS {
+    let parameters = MODEL_CONSTANTS
+        .iter()
+        .map(|m| (m.key, "parameter", m.parameter));
+    let inputs = INPUT_KEYS.iter().map(|&(key, input)| (key, "input", input));
+    for (key, kind, name) in parameters.chain(inputs) {
         let (block, field) = key.split_once('.').expect("keys are block.field");
         if top.get(block).and_then(|b| b.get(field)).is_some() {
             return err(format!(
-                "scenario: {key} is not a scenario key: it is the FMI parameter {parameter} \
+                "scenario: {key} is not a scenario key: it is the FMI {kind} {name} \
                  (a scenario describes the well, the string and the mesh; docs/scenario.md)"
             ));
         }

@@ -171,6 +171,23 @@ fn model_constants_are_refused_naming_the_parameter() {
     }
 }
 
+/// The autodriller was a scenario key and a parameter; it is an input now, and the old key is
+/// refused naming it. The stick law's keys are validated by name.
+#[test]
+fn an_input_is_not_a_scenario_key_and_the_stick_keys_are_checked() {
+    let e = error_of(&with(|v| v["feed"]["autodriller"] = false.into()));
+    assert!(
+        e.contains("feed.autodriller") && e.contains("FMI input autodriller"),
+        "{e}"
+    );
+    let e = error_of(&with(|v| v["friction"]["static_ratio"] = 0.9.into()));
+    assert!(e.contains("friction.static_ratio must be ≥ 1"), "{e}");
+    let e = error_of(&with(|v| v["friction"]["stick_distance"] = 0.0.into()));
+    assert!(e.contains("friction.stick_distance must be > 0"), "{e}");
+    let e = error_of(&with(|v| v["friction"]["law"] = "sticky".into()));
+    assert!(e.contains("sticky") && e.contains("stick"), "{e}");
+}
+
 /// MODEL_CONSTANTS names every model-constant parameter of the model description, and only
 /// those: the parameters that are not model constants are the sensor depths and the two file
 /// names.

@@ -351,7 +351,9 @@ mod tests {
         v2.extend_from_slice(br#"{"phase":"StepComplete"}"#);
         assert_eq!(
             msg(&v2),
-            "format version mismatch: the state is version 2, this FMU reads version 4"
+            format!(
+                "format version mismatch: the state is version 2, this FMU reads version {VERSION}"
+            )
         );
         // Not ours at all.
         assert_eq!(

@@ -93,7 +93,6 @@ def test_writing_every_start_value_changes_nothing(md, unzipped):
         ("contact", "stiffness", "contact_stiffness", 1e7),
         ("bit", "law", "bit_law", "detournay"),
         ("solver", "internal_step", "internal_step", 1e-4),
-        ("feed", "autodriller", "autodriller", False),
         ("mud", "density", "mud_density", 1200.0),
     ],
 )

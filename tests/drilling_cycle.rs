@@ -215,7 +215,7 @@ fn a_steady_start_picking_up_is_refused() {
     );
 }
 
-/// The soft-string hook load (N) of a string moving along the J-well of `tests/data/j_well.json`
+/// The soft-string hook load (N) of a string moving along the J-well of `resources/j_well.json`
 /// with the bit off bottom: from the bit up, dT/ds = w cos θ + f μ |w sin θ − T dθ/ds|, f = +1
 /// picking up (friction adds to the tension), −1 slacking off; θ from the survey (vertical to
 /// 200 m, an arc to 45° at 500 m, then straight), w the buoyed weight per length of each section.
@@ -255,7 +255,7 @@ fn soft_string_hook_load(sc: &Scenario, mu: f64, f: f64) -> f64 {
 /// soft-string model with axial friction, within 5 %; picking up is heavier than slacking off.
 #[test]
 fn pick_up_and_slack_off_in_a_j_well() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/j_well.json");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/resources/j_well.json");
     let mut sc = Scenario::from_file(Path::new(path)).unwrap();
     sc.bit.x0 = 0.0;
     let still = Inputs {

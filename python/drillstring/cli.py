@@ -184,6 +184,15 @@ COMMANDS = {
               "The FMU's speed (Case II by default): start-up, stepping in wall and CPU s per "
               "simulated s, fmpy.simulate_fmu in all. OUT/bench.csv.", 10.0, "out/bench",
               START + [("--steps", dict(type=values_of(SECONDS), default=[0.001, 0.01], help="communication steps (s), comma-separated (default: 0.001,0.01)"))]),
+    "cycle": ("cycle", "one stand's drilling cycle (stick law) and the broomstick chart",
+              "One stand's drilling cycle in the J-well the FMU ships, under the stick law: drill "
+              "on the autodriller, pick up, rotate off bottom, stop rotation and hold, restart, "
+              "engage the autodriller to tag and drill for the rest of --horizon "
+              "(OUT/cycle.csv, OUT/cycle.png). --broomstick adds the hook loads against bit "
+              "depth for μ 0.1-0.4 beside the soft-string model (OUT/broomstick.*; 16 "
+              "runs, about 10 min). docs/drilling.md.", 60.0, "out/cycle",
+              [("--broomstick", dict(action="store_true", help="also the broomstick chart")),
+               table_format("csv")]),
     "import": (None, "real wells into scenarios (not available yet)",
                "Real wells into scenarios: " + NOT_YET + ".", None, "out/import", []),
 }
@@ -336,7 +345,18 @@ def check_bench(args, model):
         args.start = {"config_file": "case2.json"}  # the benchmark's case (docs/numerics.md)
 
 
+def check_cycle(args, model):
+    from .cycle import before_drilling
+
+    if args.horizon < before_drilling() + 5.0:
+        raise BadInput(
+            f"--horizon {args.horizon:g} s: the cycle takes {before_drilling():g} s before it "
+            "tags bottom again; give at least 5 s more"
+        )
+
+
 CHECKS = {
+    "cycle": check_cycle,
     "run": check_run,
     "cases": check_cases,
     "study": check_study,

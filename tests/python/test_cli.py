@@ -15,7 +15,9 @@ import pytest
 from conftest import COMMAND, SHORT
 from drillstring import cli, tables
 
-SUBCOMMANDS = ["run", "cases", "study", "sweep", "rig", "soak", "bench", "import", "modes"]
+SUBCOMMANDS = [
+    "run", "cases", "study", "sweep", "rig", "soak", "bench", "cycle", "import", "modes"
+]  # fmt: skip
 # The subcommands that take start values, with what else each needs to get as far as running.
 STARTING = {
     "run": [],
@@ -262,6 +264,10 @@ BAD = {
     "run horizon as a force": (
         ["run", "--horizon", "5kN"],
         ["--horizon", "is a force, expected a time"],
+    ),
+    "cycle too short to drill again": (
+        ["cycle", "--horizon", "40"],
+        ["--horizon 40 s", "before it tags bottom again"],
     ),
     "run start of the wrong dimension": (
         ["run", "--start", "wob_setpoint=60m"],

@@ -260,10 +260,10 @@ impl WallContact {
         }
     }
 
-    /// Puts the contact under the stick law instead of the tanh-smoothed one (its memory is
-    /// filled by [`WallContact::start_stick`]).
+    /// Puts the contact under the stick law instead of the tanh-smoothed one from
+    /// [`WallContact::start_stick`] on; until then (the start's statics) the tanh law holds.
     pub fn use_stick(&mut self, stick: Stick) {
-        self.stick = Some((stick, vec![StickPoint::default(); self.points.len()]));
+        self.stick = Some((stick, Vec::new()));
     }
 
     /// Starts the stick law's memory at the start state (q, q̇), its geometry tracked: each
@@ -272,9 +272,12 @@ impl WallContact {
     /// faster than the slip velocity v_ε.
     pub fn start_stick(&mut self, string: &DrillString, q: &[f64], v: &[f64]) {
         let eps = self.params.slip_velocity;
-        let Some(stick) = self.stick.as_ref().map(|s| s.0) else {
+        let n = self.points.len();
+        let Some((stick, memory)) = self.stick.as_mut() else {
             return;
         };
+        let stick = *stick;
+        memory.resize(n, StickPoint::default());
         self.visit_sticks(string, q, v, |m, w, f| {
             let size = dot(&f.slip, &f.slip).sqrt();
             if size > 0.0 {
@@ -315,7 +318,7 @@ impl WallContact {
         v: &[f64],
         mut f: impl FnMut(&mut StickPoint, usize, &StickFrame),
     ) {
-        let Some((_, memory)) = self.stick.as_mut() else {
+        let Some((_, memory)) = self.stick.as_mut().filter(|(_, m)| !m.is_empty()) else {
             return;
         };
         let search = self.params.ellipse_search;
@@ -499,9 +502,11 @@ impl WallContact {
         for (e, range) in self.element_points.iter().enumerate() {
             let points = &self.points[range.clone()];
             let states = &mut self.states[range.clone()];
+            // The stick law from its start on; the start's statics balances the tanh law.
             let sticks = self
                 .stick
                 .as_ref()
+                .filter(|(_, memory)| !memory.is_empty())
                 .map(|(law, memory)| (law, &memory[range.clone()]));
             let rp = string.elements[e].props.outer_radius;
             let qe = string.gather(e, q);

@@ -310,7 +310,7 @@ fn ramp_top(sim: &mut Simulation, speed: f64, seconds: f64) -> Vec<Outputs> {
 }
 
 /// The short string on the block under `law` ("tanh" or "stick"), drilling 1 s at 60 rpm, then
-/// the top drive ramped to 0 over 2 s and held 10 s, the block held: the outputs at rest.
+/// the top drive ramped to 0 over 2 s and held 12 s, the block held: the outputs at rest.
 fn stopped(law: &str) -> (Simulation, Vec<Outputs>) {
     let mut sc = short_string_on_the_block();
     sc.friction.law = serde_json::from_str(&format!("\"{law}\"")).unwrap();
@@ -318,8 +318,38 @@ fn stopped(law: &str) -> (Simulation, Vec<Outputs>) {
     let w0 = sim.model().inputs().top_drive_speed;
     ramp_top(&mut sim, w0, 1.0);
     ramp_top(&mut sim, 0.0, 2.0);
-    let rest = ramp_top(&mut sim, 0.0, 10.0);
+    let rest = ramp_top(&mut sim, 0.0, 12.0);
     (sim, rest)
+}
+
+/// The stick law starts from the steady start of the tanh law (the start's statics balances
+/// the tanh friction; the stick memories begin with its slip): drilling at 60 rpm, the first
+/// 0.5 s agree with the tanh law's to 1 % of the bit speed and the WOB.
+#[test]
+fn the_stick_law_starts_where_the_tanh_law_does() {
+    let first = |law: &str| {
+        let mut sc = short_string_on_the_block();
+        sc.friction.law = serde_json::from_str(&format!("\"{law}\"")).unwrap();
+        let mut sim = Simulation::from_scenario(&sc, &on_the_block()).unwrap();
+        let w0 = sim.model().inputs().top_drive_speed;
+        ramp_top(&mut sim, w0, 0.5)
+    };
+    let (tanh, stick) = (first("tanh"), first("stick"));
+    let (w0, wob0) = (tanh[0].bit_angular_velocity, tanh[0].weight_on_bit);
+    let worst = tanh
+        .iter()
+        .zip(&stick)
+        .fold((0.0_f64, 0.0_f64), |(a, b), (x, y)| {
+            (
+                a.max((x.bit_angular_velocity - y.bit_angular_velocity).abs() / w0),
+                b.max((x.weight_on_bit - y.weight_on_bit).abs() / wob0),
+            )
+        });
+    println!(
+        "stick against tanh over the first 0.5 s: bit speed {:.2e}, WOB {:.2e}",
+        worst.0, worst.1
+    );
+    assert!(worst.0 < 0.01 && worst.1 < 0.01, "{worst:?}");
 }
 
 /// Under the stick law a stopped string comes to rest and holds its trapped torque, where the
@@ -331,7 +361,7 @@ fn stopped_rotation_holds_its_torque_and_breaks_away() {
     let (_, creeping) = stopped("tanh");
     let (mut sim, rest) = stopped("stick");
     let at = |r: &[Outputs], t: f64| r[(t / 2e-3) as usize - 1];
-    for t in [1.0, 3.0, 6.0, 10.0] {
+    for t in [1.0, 3.0, 6.0, 9.0, 12.0] {
         let (c, s) = (at(&creeping, t), at(&rest, t));
         println!(
             "{t:>4} s after the stop: tanh {:.0} N·m at {:.3} rpm, stick {:.0} N·m at {:.4} rpm",
@@ -341,7 +371,7 @@ fn stopped_rotation_holds_its_torque_and_breaks_away() {
             s.bit_angular_velocity * rpm
         );
     }
-    let late = &rest[(7.0 / 2e-3) as usize..];
+    let late = &rest[(9.0 / 2e-3) as usize..];
     let still = late
         .iter()
         .map(|o| o.bit_angular_velocity.abs() * rpm)
@@ -351,7 +381,7 @@ fn stopped_rotation_holds_its_torque_and_breaks_away() {
     });
     let end = *rest.last().unwrap();
     println!(
-        "stick law 7–10 s after the stop: bit at most {still:.4} rpm, surface torque {lo:.0}–{hi:.0} N·m"
+        "stick law 9–12 s after the stop: bit at most {still:.4} rpm, surface torque {lo:.0}–{hi:.0} N·m"
     );
     assert!(
         still < 0.05,

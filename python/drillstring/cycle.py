@@ -7,7 +7,7 @@ engage the autodriller, which lowers the string until the bit tags and then dril
 and OUT/cycle.png: hook load, WOB, surface torque, bit speed and block position.
 
 The broomstick chart (--broomstick): with the bit at several depths and μ = 0.1 to 0.4, the hook
-load picking up and slacking off (not turning, 5 cm/s) and rotating off bottom, from the FMU
+load picking up and slacking off (not turning, 10 cm/s) and rotating off bottom, from the FMU
 beside the soft-string model (Johancsik's torque-and-drag integral, written here).
 OUT/broomstick.csv and OUT/broomstick.png.
 """
@@ -40,7 +40,7 @@ CYCLE = [
 SIGNALS = ["hook_load", "weight_on_bit", "surface_torque", "bit_angular_velocity", "block_position"]
 DEPTHS = [400.0, 520.0, 640.0, 752.3]  # bit depths of the broomstick chart (m)
 FRICTIONS = [0.1, 0.2, 0.3, 0.4]
-MOVE = 0.05  # pick-up and slack-off speed (m/s)
+MOVE = 0.1  # pick-up and slack-off speed (m/s)
 
 
 def before_drilling():
@@ -140,11 +140,12 @@ def plot_cycle(r, starts, path, title):
 
 def hook_loads(model, scenario, mu):
     """The FMU's hook load (N) picking up, slacking off and rotating off bottom, each the mean
-    over the last 2 s of its move: the string started still on bottom, picked up 6 s (the bit
-    leaves the bottom within the first), slacked off 5 s, then turned at 60 rpm 4 s, the block
-    still."""
+    over the last 2 s of its move: the string started still on bottom, picked up 15 s at MOVE
+    (the string stretches by up to a metre between slack-off and pick-up, so the bit must rise
+    well clear), slacked off 6 s, then turned at 60 rpm 4 s with the block still. NaN where the
+    bit touched bottom in those 2 s."""
     inst = model.instance("broomstick")
-    read = inst.reader(["hook_load"])
+    read = inst.reader(["hook_load", "bit_on_bottom"])
     try:
         inst.start(
             {
@@ -157,19 +158,20 @@ def hook_loads(model, scenario, mu):
         )
         t = 0.0
 
-        def hold(seconds, keep, **inputs):
+        def hold(seconds, **inputs):
             nonlocal t
             inst.set(inputs)
-            loads = []
+            rows = []
             for _ in range(round(seconds / STEP)):
                 inst.step(t, STEP)
                 t += STEP
-                loads.append(read()[0])
-            return float(np.mean(loads[-round(keep / STEP) :]))
+                rows.append(read().copy())
+            last = np.array(rows[-round(2.0 / STEP) :])
+            return float(np.mean(last[:, 0])) if not last[:, 1].any() else float("nan")
 
-        up = hold(6.0, 2.0, block_velocity=-MOVE)
-        down = hold(5.0, 2.0, block_velocity=MOVE)
-        turning = hold(4.0, 2.0, block_velocity=0.0, top_drive_speed=rad_s(60.0))
+        up = hold(15.0, block_velocity=-MOVE)
+        down = hold(6.0, block_velocity=MOVE)
+        turning = hold(4.0, block_velocity=0.0, top_drive_speed=rad_s(60.0))
     finally:
         inst.close()
     return up, down, turning

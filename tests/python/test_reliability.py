@@ -27,6 +27,7 @@ from drillstring.signal import rad_s
 
 DISCARD, ERROR = 2, 3
 OTHER_GUID = "{00000000-0000-0000-0000-000000000000}"
+FORMAT_VERSION = 5  # fmi2/src/state_format.rs VERSION: the stick law's memories made it 5
 # Resident memory may grow by first-touched heap pages; the C heap in use must not.
 RSS_LIMIT_KB = 1024
 HEAP_LIMIT_KB = 128
@@ -88,7 +89,7 @@ def test_header_names_format_guid_length_and_crc(saved, md):
     blob, _ = saved
     head = header_len(md.guid)
     assert blob[:8] == b"DSFMUST\0"
-    assert struct.unpack_from("<II", blob, 8) == (4, len(md.guid))
+    assert struct.unpack_from("<II", blob, 8) == (FORMAT_VERSION, len(md.guid))
     assert blob[16 : 16 + len(md.guid)].decode() == md.guid
     length, crc = struct.unpack_from("<QI", blob, head - 12)
     payload = blob[head:]
@@ -174,7 +175,7 @@ def test_other_fmu_and_older_format_are_refused(saved, target, md):
     refuse(target, other, "GUID mismatch", OTHER_GUID, md.guid)
     # A version 2 stream: magic, version 2, the JSON.
     v2 = b"DSFMUST\0" + struct.pack("<I", 2) + blob[head:]
-    refuse(target, v2, "format version mismatch", "version 2", "reads version 4")
+    refuse(target, v2, "format version mismatch", "version 2", f"reads version {FORMAT_VERSION}")
     # A well-formed envelope (right length and CRC) around something that is not a state.
     payload = b'{"phase":"Instantiated"}'
     forged = blob[: head - 12] + struct.pack("<QI", len(payload), zlib.crc32(payload)) + payload

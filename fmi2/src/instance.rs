@@ -233,7 +233,7 @@ impl<M: Model> Instance<M> {
         if call.allowed(self.phase) {
             Ok(())
         } else {
-            Err(Error::new(format!("not allowed in state {:?}", self.phase)))
+            Err(Error::new(format!("not allowed in {}", self.phase)))
         }
     }
 
@@ -331,7 +331,7 @@ impl<M: Model> Instance<M> {
         match M::VARIABLES.iter().find(|v| v.vr == r) {
             Some(v) if v.kind == kind => Ok(v),
             Some(v) => Err(Error::new(format!(
-                "value reference {r} is {} of type {:?}, not {kind:?}",
+                "value reference {r} is {} of type {}, not {kind}",
                 v.name, v.kind
             ))),
             None => Err(Error::new(format!("unknown value reference {r}"))),
@@ -348,14 +348,14 @@ impl<M: Model> Instance<M> {
                 Phase::Instantiated | Phase::Initialization,
             ) => Ok(()),
             (Causality::Parameter, _, p) => Err(Error::new(format!(
-                "{} is a fixed parameter: set it before fmi2ExitInitializationMode, not in {p:?}",
+                "{} is a fixed parameter: set it before fmi2ExitInitializationMode, not in {p}",
                 v.name
             ))),
             (Causality::Output, _, _) => Err(Error::new(format!(
                 "{} is an output and cannot be set",
                 v.name
             ))),
-            (c, _, _) => Err(Error::new(format!("{} ({c:?}) cannot be set", v.name))),
+            (c, _, _) => Err(Error::new(format!("{} ({c}) cannot be set", v.name))),
         }
     }
 

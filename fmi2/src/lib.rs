@@ -37,6 +37,18 @@ pub enum Kind {
     String,
 }
 
+impl std::fmt::Display for Kind {
+    /// The C type's name, as the messages name it.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Kind::Real => "fmi2Real",
+            Kind::Integer => "fmi2Integer",
+            Kind::Boolean => "fmi2Boolean",
+            Kind::String => "fmi2String",
+        })
+    }
+}
+
 /// The causality of a scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -52,6 +64,20 @@ pub enum Causality {
     Local,
     /// The independent variable (time).
     Independent,
+}
+
+impl std::fmt::Display for Causality {
+    /// The modelDescription.xml attribute's value.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        })
+    }
 }
 
 /// The variability of a scalar variable.
@@ -122,6 +148,20 @@ pub enum Phase {
     Terminated,
     /// After an internal error.
     Error,
+}
+
+impl std::fmt::Display for Phase {
+    /// The state's name in the FMI 2.0 standard's Co-Simulation state machine.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Phase::Instantiated => "the state Instantiated",
+            Phase::Initialization => "Initialization Mode",
+            Phase::StepComplete => "the state stepComplete",
+            Phase::StepFailed => "the state stepFailed",
+            Phase::Terminated => "the state terminated",
+            Phase::Error => "the state error",
+        })
+    }
 }
 
 /// The layer's one error type: a status (`Error` or `Discard`) and a message. The layer logs

@@ -331,7 +331,7 @@ fn every_call_in_every_phase_follows_the_state_machine() {
         for c in CALLS {
             let (mut inst, log) = in_phase(phase);
             let status = call(&mut inst, c);
-            let refused = last(&log).contains("not allowed in state");
+            let refused = last(&log).contains(": not allowed in ");
             assert_eq!(
                 !refused,
                 standard_allows(c, phase),
@@ -341,10 +341,7 @@ fn every_call_in_every_phase_follows_the_state_machine() {
             if refused {
                 assert_eq!(status, Status::Error);
                 assert_eq!(inst.phase, phase, "a refused {c:?} changed the phase");
-                assert_eq!(
-                    last(&log),
-                    format!("{}: not allowed in state {phase:?}", c.name())
-                );
+                assert_eq!(last(&log), format!("{}: not allowed in {phase}", c.name()));
             } else {
                 assert_eq!(status, Status::Ok, "{c:?} in {phase:?}: {:?}", last(&log));
             }
@@ -404,7 +401,7 @@ fn every_value_is_checked_before_any_is_applied() {
     assert_eq!(set(&mut inst, &[ORDER], &[2.0]), Status::Error);
     assert_eq!(
         last(&log),
-        "fmi2SetReal: value reference 5 is order of type Integer, not Real"
+        "fmi2SetReal: value reference 5 is order of type fmi2Integer, not fmi2Real"
     );
     assert_eq!(inst.set_strings(&[LABEL], &[None]), Status::Error);
     assert_eq!(last(&log), "fmi2SetString: NULL string");
@@ -413,7 +410,7 @@ fn every_value_is_checked_before_any_is_applied() {
     assert_eq!(
         last(&log),
         "fmi2SetReal: k is a fixed parameter: set it before fmi2ExitInitializationMode, not in \
-         StepComplete"
+         the state stepComplete"
     );
     // A tunable parameter and an input may be set while stepping.
     assert_eq!(set(&mut inst, &[LIMIT, U], &[6.0, 1.0]), Status::Ok);

@@ -122,11 +122,11 @@ def test_calls_in_the_wrong_state(slave):
         slave,
         lambda: slave.fmu.enterInitializationMode(),
         "fmi2EnterInitializationMode",
-        "StepComplete",
+        "the state stepComplete",
     )
     expect_error(slave, lambda: slave.fmu.setupExperiment(startTime=0.0), "fmi2SetupExperiment")
     slave.fmu.terminate()
-    expect_error(slave, lambda: slave.fmu.doStep(0.0, 0.01), "Terminated")
+    expect_error(slave, lambda: slave.fmu.doStep(0.0, 0.01), "the state terminated")
 
 
 def test_bad_communication_steps(slave):

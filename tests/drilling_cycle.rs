@@ -392,6 +392,12 @@ fn stopped_rotation_holds_its_torque_and_breaks_away() {
         "the trapped torque held: {lo}–{hi} N·m"
     );
     let crept = creeping.last().unwrap();
+    println!(
+        "internal steps over the 15 s: tanh {}, stick {}",
+        crept.steps_taken, end.steps_taken
+    );
+    // The stick law must not force small steps: at most twice the tanh law's (1.49× measured).
+    assert!(end.steps_taken <= 2.0 * crept.steps_taken);
     assert!(
         crept.surface_torque < 0.5 * end.surface_torque,
         "the tanh law creeps the torque away: {} against {} N·m",

@@ -10,18 +10,21 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--compare] [--before]
+//!     [--compare] [--before] [--stick]
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
 //! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
 //! element and contact forces) at fixed 0.1 ms. `--before` adds the previous round, in the same
 //! run: the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate
-//! down to h_max/4096); its statistics are compared with this round's reference.
+//! down to h_max/4096); its statistics are compared with this round's reference. `--stick` adds
+//! the step control under the stick law (`friction.law = "stick"`), whose deviation from the tanh
+//! reference is a difference of laws.
 
 #[path = "regimes/mod.rs"]
 mod regimes;
 
 use drillstring::config::MeshEntry;
+use drillstring::friction::FrictionLaw;
 use regimes::{Metrics, Regime, Trace};
 
 /// One run's settings: label, internal step and step tolerance (None: the scenario's), mesh
@@ -33,6 +36,8 @@ struct Setting {
     mesh: Option<MeshEntry>,
     error_level: Option<u32>,
     reference_kernels: bool,
+    /// The friction law (`--stick` adds the step control under the stick law).
+    friction: FrictionLaw,
 }
 
 /// The mesh of the previous round: equal elements of at most 47.5 m per part.
@@ -138,6 +143,7 @@ fn main() {
             mesh: None,
             error_level: None,
             reference_kernels: false,
+            friction: FrictionLaw::Tanh,
         });
     }
     settings.push(Setting {
@@ -147,6 +153,7 @@ fn main() {
         mesh: None,
         error_level: None,
         reference_kernels: false,
+        friction: FrictionLaw::Tanh,
     });
     settings.push(Setting {
         label: "step control",
@@ -155,6 +162,7 @@ fn main() {
         mesh: None,
         error_level: None,
         reference_kernels: false,
+        friction: FrictionLaw::Tanh,
     });
     if flag("--compare") {
         settings.push(Setting {
@@ -164,6 +172,20 @@ fn main() {
             mesh: None,
             error_level: None,
             reference_kernels: true,
+            friction: FrictionLaw::Tanh,
+        });
+    }
+    if flag("--stick") {
+        // The stick law as a step-control candidate (issue 20): other physics, so its deviation
+        // from the tanh reference is a difference of laws, not an error.
+        settings.push(Setting {
+            label: "step control, stick law",
+            internal_step: number("--max-step"),
+            tolerance: number("--tolerance"),
+            mesh: None,
+            error_level: None,
+            reference_kernels: false,
+            friction: FrictionLaw::Stick,
         });
     }
     if flag("--before") {
@@ -176,6 +198,7 @@ fn main() {
             mesh: Some(BEFORE_MESH),
             error_level: None,
             reference_kernels: false,
+            friction: FrictionLaw::Tanh,
         });
         settings.push(Setting {
             label: "before: 47.5 m, control",
@@ -184,6 +207,7 @@ fn main() {
             mesh: Some(BEFORE_MESH),
             error_level: Some(12),
             reference_kernels: false,
+            friction: FrictionLaw::Tanh,
         });
     }
     // Each regime on each mesh (`--meshes`, as in examples/convergence.rs; the scenario's own
@@ -216,6 +240,7 @@ fn main() {
                         mesh: s.mesh.or(mesh),
                         error_level: s.error_level,
                         reference_kernels: s.reference_kernels,
+                        friction: s.friction,
                     },
                 )
             })

@@ -103,6 +103,7 @@ fn main() {
             let t = regimes::run(
                 &r,
                 &regimes::Settings {
+                    friction: Default::default(),
                     internal_step: step,
                     step_tolerance: tol,
                     mesh: *m,

@@ -10,6 +10,7 @@
 #![allow(dead_code)] // each example uses its own part
 
 use drillstring::config::{BitLawKind, MeshEntry, Scenario};
+use drillstring::friction::FrictionLaw;
 use drillstring::signal::{peak, rms_above, spectrum, stick_slip_index};
 use drillstring::simulation::{Outputs, Simulation};
 use drillstring::system::Inputs;
@@ -207,6 +208,8 @@ pub struct Settings {
     pub error_level: Option<u32>,
     /// The reference kernels.
     pub reference_kernels: bool,
+    /// The wall's and the bit's friction law (`friction.law`).
+    pub friction: FrictionLaw,
 }
 
 /// Runs a regime as `s` says.
@@ -217,8 +220,10 @@ pub fn run(r: &Regime, s: &Settings) -> Trace {
         mesh,
         error_level,
         reference_kernels,
+        friction,
     } = *s;
     let mut sc = r.scenario.clone();
+    sc.friction.law = friction;
     sc.solver.internal_step = internal_step;
     sc.solver.step_tolerance = step_tolerance;
     if let Some(m) = mesh {

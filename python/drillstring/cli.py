@@ -12,6 +12,7 @@ engine starts; a run the FMU refuses, with one line and status 1. Ctrl-C ends it
 
 import argparse
 import importlib
+import pathlib
 import re
 import sys
 
@@ -27,7 +28,6 @@ DESCRIPTION = (
     "carry a unit (120rpm, 100kN, 25m/h, 1.2sg, 9.625in, 5min); a bare number is in the unit "
     "each option's help gives, SI for --start and --axis."
 )
-NOT_YET = "not available yet: needs the real-wells importer (issue 24)"
 # fmpy.ssp 0.3.32 starts every connector at 0 and reads no start value for one (its SSD parser
 # takes a Connector's name and kind only), so no rig file can set the first step's inputs.
 FMPY_FIRST_STEP = (
@@ -193,8 +193,14 @@ COMMANDS = {
               "runs, about 10 min). docs/drilling.md.", 60.0, "out/cycle",
               [("--broomstick", dict(action="store_true", help="also the broomstick chart")),
                table_format("csv")]),
-    "import": (None, "real wells into scenarios (not available yet)",
-               "Real wells into scenarios: " + NOT_YET + ".", None, "out/import", []),
+    "import": ("importer", "real wells into a scenario: WITSML 2.x, OSDC JSON",
+               "Real wells into a scenario: WITSML 2.0/2.1 Trajectory, Tubular and "
+               "WellboreGeometry files, an OSDC WellBoreArchitecture JSON, each's kind read from "
+               "its content; --out the scenario (checked by the FMU) and beside it "
+               "OUT.report.md, every value assumed and every unit converted "
+               "(docs/scenario.md).", None, "scenario.json",
+               [("files", dict(nargs="+", metavar="FILE", help="the well's files (any order)")),
+                ("--bit-depth", dict(type=option("m", minimum=0.0), help="MD of the bit (default: the string's length)"))]),
 }
 # fmt: on
 
@@ -257,9 +263,11 @@ def checked(args):
     Returns (args, the FMU's Model or None)."""
     if args.command == "modes":
         return args, None
-    if args.command == "import":
-        raise BadInput(NOT_YET)
     model = Model(args.fmu)
+    if args.command == "import":
+        for f in args.files:
+            if not pathlib.Path(f).is_file():
+                raise BadInput(f"{f}: no such file")
     if hasattr(args, "start"):
         args.start = model.parse_starts(args.start)
         if args.scenario:

@@ -22,14 +22,19 @@ HEAD = (
 
 def trajectory(path, length_uom, scale):
     rows = [line.split() for line in (HERE / "ullrigg_u3_survey.txt").read_text().splitlines()]
-    out = [HEAD.format(kind="Trajectory", uuid="9ac48b0f-61bd-46de-a6ae-3ba26ff8f8d8",
-                       title="Ullrigg U3 survey",
-                       about=f"OSDC Trajectory repo Wellbores/U3-Calc.txt, MD in {length_uom}")]
+    out = [
+        HEAD.format(
+            kind="Trajectory",
+            uuid="9ac48b0f-61bd-46de-a6ae-3ba26ff8f8d8",
+            title="Ullrigg U3 survey",
+            about=f"OSDC Trajectory repo Wellbores/U3-Calc.txt, MD in {length_uom}",
+        )
+    ]
     for i, r in enumerate(rows):
         md = float(r[0]) / scale
         out.append(
             f'  <TrajectoryStation uid="stn-{i}">\n'
-            f"    <eml:Md><eml:MeasuredDepth uom=\"{length_uom}\">{md:.4f}</eml:MeasuredDepth>"
+            f'    <eml:Md><eml:MeasuredDepth uom="{length_uom}">{md:.4f}</eml:MeasuredDepth>'
             f"<eml:Datum><eml:Uuid>00000000-0000-0000-0000-000000000001</eml:Uuid>"
             f"<eml:QualifiedType>eml23.WellboreDatum</eml:QualifiedType>"
             f"<eml:Title>RTE</eml:Title></eml:Datum></eml:Md>\n"
@@ -43,10 +48,12 @@ def trajectory(path, length_uom, scale):
 
 
 def md_interval(top, bottom, uom="m"):
-    return (f"<eml:MdInterval><eml:MdMin>{top:.4f}</eml:MdMin><eml:MdMax>{bottom:.4f}"
-            f"</eml:MdMax><eml:Uom>{uom}</eml:Uom><eml:Datum><eml:Uuid>"
-            "00000000-0000-0000-0000-000000000001</eml:Uuid><eml:QualifiedType>"
-            "eml23.WellboreDatum</eml:QualifiedType></eml:Datum></eml:MdInterval>")
+    return (
+        f"<eml:MdInterval><eml:MdMin>{top:.4f}</eml:MdMin><eml:MdMax>{bottom:.4f}"
+        f"</eml:MdMax><eml:Uom>{uom}</eml:Uom><eml:Datum><eml:Uuid>"
+        "00000000-0000-0000-0000-000000000001</eml:Uuid><eml:QualifiedType>"
+        "eml23.WellboreDatum</eml:QualifiedType></eml:Datum></eml:MdInterval>"
+    )
 
 
 def wellbore_geometry():
@@ -55,30 +62,61 @@ def wellbore_geometry():
     a = json.loads((HERE / "osdc_u3_architecture.json").read_text())
     rte = -99.22
     riser = a["SurfaceSections"][0]
-    sections = [("riser", "riser", 0.0, riser["SectionLength"]["GaussianValue"]["Mean"],
-                 riser["BodyID"]["GaussianValue"]["Mean"], riser["BodyOD"]["GaussianValue"]["Mean"])]
+    sections = [
+        (
+            "riser",
+            "riser",
+            0.0,
+            riser["SectionLength"]["GaussianValue"]["Mean"],
+            riser["BodyID"]["GaussianValue"]["Mean"],
+            riser["BodyOD"]["GaussianValue"]["Mean"],
+        )
+    ]
     inner = a["CasingSections"][-1]
     md = inner["TopDepth"]["GaussianValue"]["Mean"] - rte
     for j, el in enumerate(inner["CasingSectionElements"]):
         length = el["SectionLength"]["GaussianValue"]["Mean"]
-        sections.append((f"casing-{j}", "casing", md, md + length,
-                         el["BodyID"]["GaussianValue"]["Mean"], el["BodyOD"]["GaussianValue"]["Mean"]))
+        sections.append(
+            (
+                f"casing-{j}",
+                "casing",
+                md,
+                md + length,
+                el["BodyID"]["GaussianValue"]["Mean"],
+                el["BodyOD"]["GaussianValue"]["Mean"],
+            )
+        )
         md += length
     for j, hs in enumerate(a["OpenHoleSection"]["HoleSizes"]):
         length = hs["Length"]["GaussianValue"]["Mean"]
-        sections.append((f"open-hole-{j}", "open hole", md, md + length,
-                         hs["HoleSize"]["GaussianValue"]["Mean"], None))
+        sections.append(
+            (
+                f"open-hole-{j}",
+                "open hole",
+                md,
+                md + length,
+                hs["HoleSize"]["GaussianValue"]["Mean"],
+                None,
+            )
+        )
         md += length
-    out = [HEAD.format(kind="WellboreGeometry", uuid="0b9e132c-ea0c-4b67-bacb-9dc6f025e243",
-                       title="Ullrigg U3 wellbore geometry",
-                       about="OSDC Trajectory repo ModelTest/TestData/Ullrigg/"
-                       "Interpolation-U3-Architecture.json, innermost string, MD below RTE")]
+    out = [
+        HEAD.format(
+            kind="WellboreGeometry",
+            uuid="0b9e132c-ea0c-4b67-bacb-9dc6f025e243",
+            title="Ullrigg U3 wellbore geometry",
+            about="OSDC Trajectory repo ModelTest/TestData/Ullrigg/"
+            "Interpolation-U3-Architecture.json, innermost string, MD below RTE",
+        )
+    ]
     for uid, kind, top, bottom, d, od in sections:
-        out.append(f'  <WellboreGeometrySection uid="{uid}">\n    {md_interval(top, bottom)}\n'
-                   f"    <TypeHoleCasing>{kind}</TypeHoleCasing>\n"
-                   f'    <IdSection uom="m">{d}</IdSection>\n'
-                   + (f'    <OdSection uom="m">{od}</OdSection>\n' if od else "")
-                   + "  </WellboreGeometrySection>\n")
+        out.append(
+            f'  <WellboreGeometrySection uid="{uid}">\n    {md_interval(top, bottom)}\n'
+            f"    <TypeHoleCasing>{kind}</TypeHoleCasing>\n"
+            f'    <IdSection uom="m">{d}</IdSection>\n'
+            + (f'    <OdSection uom="m">{od}</OdSection>\n' if od else "")
+            + "  </WellboreGeometrySection>\n"
+        )
     out.append("</WellboreGeometry>\n")
     (OUT / "u3_wellbore_geometry.xml").write_text("".join(out))
 
@@ -98,20 +136,30 @@ TUBULAR = [  # uid, type, od in, id in, length ft, lbm/ft, blade od in
 
 
 def tubular():
-    out = [HEAD.format(kind="Tubular", uuid="0b9e132c-ea0c-4b67-bacb-9dc6f025e244",
-                       title="8 1/2 in rotary drilling string (API nominal sizes)",
-                       about="constructed from API nominal sizes, not a real well's string")]
+    out = [
+        HEAD.format(
+            kind="Tubular",
+            uuid="0b9e132c-ea0c-4b67-bacb-9dc6f025e244",
+            title="8 1/2 in rotary drilling string (API nominal sizes)",
+            about="constructed from API nominal sizes, not a real well's string",
+        )
+    ]
     out.append("  <TypeTubularAssy>drilling</TypeTubularAssy>\n")
     for k, (uid, kind, od, d, length, w, blade) in enumerate(TUBULAR):
-        out.append(f'  <TubularComponent uid="{uid}">\n'
-                   f"    <TypeTubularComponent>{kind}</TypeTubularComponent>\n"
-                   f"    <Sequence>{k + 1}</Sequence>\n"
-                   + (f'    <Id uom="in">{d}</Id>\n' if d is not None else "")
-                   + f'    <Od uom="in">{od}</Od>\n    <Len uom="ft">{length}</Len>\n'
-                   + (f'    <WtPerLen uom="lbm/ft">{w}</WtPerLen>\n' if w else "")
-                   + (f'    <Stabilizer><OdBladeMx uom="in">{blade}</OdBladeMx></Stabilizer>\n'
-                      if blade else "")
-                   + "  </TubularComponent>\n")
+        out.append(
+            f'  <TubularComponent uid="{uid}">\n'
+            f"    <TypeTubularComponent>{kind}</TypeTubularComponent>\n"
+            f"    <Sequence>{k + 1}</Sequence>\n"
+            + (f'    <Id uom="in">{d}</Id>\n' if d is not None else "")
+            + f'    <Od uom="in">{od}</Od>\n    <Len uom="ft">{length}</Len>\n'
+            + (f'    <WtPerLen uom="lbm/ft">{w}</WtPerLen>\n' if w else "")
+            + (
+                f'    <Stabilizer><OdBladeMx uom="in">{blade}</OdBladeMx></Stabilizer>\n'
+                if blade
+                else ""
+            )
+            + "  </TubularComponent>\n"
+        )
     out.append("</Tubular>\n")
     (OUT / "tubular_8in5.xml").write_text("".join(out))
 

@@ -94,9 +94,11 @@ def test_the_survey_length_and_weight_are_the_source_files(imported):
     assert p.returncode == 0, p.stderr
     metric = json.loads(out.read_text())
     assert [s["md"] for s in metric["survey"]] == pytest.approx([s["md"] for s in sc["survey"]])
-    assert [(h["top"], h["bottom"], h["diameter"]) for h in metric["hole"]] == pytest.approx(
-        [(h["top"], h["bottom"], h["diameter"]) for h in sc["hole"]]
-    )
+
+    def flat(sc):
+        return [h[k] for h in sc["hole"] for k in ("top", "bottom", "diameter")]
+
+    assert flat(metric) == pytest.approx(flat(sc))
     report = imported.with_suffix(".report.md").read_text()
     for line in ("ft -> m", "lbm/ft -> kg/m", "bit_depth 1088.44 m", "blade OD 212.7 mm"):
         assert line in report

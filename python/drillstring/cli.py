@@ -226,9 +226,8 @@ def parser():
         p.add_argument(
             "--fmu", default="Drillstring.fmu", help="the Drillstring FMU (default: %(default)s)"
         )
-        p.add_argument(
-            "--out", default=out, help="directory for the results (default: %(default)s)"
-        )
+        what = "the scenario file to write" if name == "import" else "directory for the results"
+        p.add_argument("--out", default=out, help=f"{what} (default: %(default)s)")
         p.add_argument(
             "--horizon",
             type=SECONDS,

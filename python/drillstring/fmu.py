@@ -268,15 +268,17 @@ class Instance:
         read = self.reader(names)
         rows = np.full((n + 1, len(names)), np.nan)
         rows[0] = read()
-        for k in range(n):
-            try:
+        done = 0  # the rows recorded: a Ctrl-C in the step, the read or the progress keeps them
+        try:
+            for k in range(n):
                 self.step(t0 + k * interval, (k + 1) * interval - k * interval)
-            except BaseException:  # a failed step or Ctrl-C: keep what was recorded
-                self.partial = table(names, rows[: k + 1], t0, interval)
-                raise
-            rows[k + 1] = read()
-            if each is not None:
-                each(k + 1, n)
+                rows[k + 1] = read()
+                done = k + 1
+                if each is not None:
+                    each(k + 1, n)
+        except BaseException:  # a failed step or Ctrl-C: keep what was recorded
+            self.partial = table(names, rows[: done + 1], t0, interval)
+            raise
         return table(names, rows, t0, interval)
 
     def reader(self, names):

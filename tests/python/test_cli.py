@@ -59,8 +59,8 @@ def test_help_lists_the_subcommands():
                 assert option in sub.format_help(), (name, option)
 
 
-def test_import_is_not_there_yet_and_says_so():
-    refused(drillstring("import"), "not available yet", "issue 24")
+def test_import_without_files_is_one_line():
+    refused(drillstring("import"), "FILE")
 
 
 def starting(command, fmu_path, *args):

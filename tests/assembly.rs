@@ -80,6 +80,7 @@ fn assembled_iteration_matrix_matches_finite_differences() {
                 c_vel: scales[1],
                 c_pos: scales[2],
                 w,
+                elements: true,
             }),
         );
         let dense = dense(&pattern, &values);

@@ -281,6 +281,7 @@ fn contact_and_bit_jacobian_with(
                 c_vel,
                 c_pos,
                 w,
+                elements: true,
             };
             model.evaluate(0.0, &q, &v, &a, &mut i, &mut f, Some(t));
             for (x, d) in matrix.iter_mut().zip(dense(&pattern, &values)) {

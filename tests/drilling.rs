@@ -226,3 +226,70 @@ fn formation_bit_law_keeps_the_bit_riding_the_bottom() {
     );
     assert!(worst < bound, "{worst} vs {bound}");
 }
+
+/// The default scenario's steady start with the elements' tangent kept through the load
+/// increment (the default, docs/numerics.md, "The steady start's solver") is plain Newton's
+/// equilibrium: the coordinates agree within 1e-6 m or rad, and the first 100 ms of the
+/// outputs within 1e-5 of their size.
+#[test]
+fn steady_start_with_the_elements_tangent_kept_is_plain_newtons() {
+    use drillstring::config::{Scenario, StartKind};
+    use drillstring::solver::Refresh;
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/default_scenario.json");
+    let sc = Scenario::from_file(&file).unwrap();
+    let start = |refresh: Refresh| {
+        let (mut model, mut q) = Model::from_scenario(&sc).unwrap();
+        model.set_inputs(&Inputs::default());
+        let clock = std::time::Instant::now();
+        let v = model
+            .initial_state_with(StartKind::Steady, &mut q, refresh, &mut |_| {})
+            .unwrap();
+        eprintln!(
+            "{refresh:?}: statics {:.3} s",
+            clock.elapsed().as_secs_f64()
+        );
+        (model, q, v)
+    };
+    let (kept, plain) = (start(Refresh::Loads), start(Refresh::Every));
+    let dq = kept
+        .1
+        .iter()
+        .zip(&plain.1)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!("largest coordinate difference {dq:.3e}");
+    assert!(dq < 1e-6, "coordinates differ by {dq:.3e}");
+    let run = |(model, q, v): (Model, Vec<f64>, Vec<f64>)| {
+        let params = HhtParams {
+            tol: sc.solver.tolerance,
+            step_tolerance: sc.solver.step_tolerance,
+            ..HhtParams::with_alpha(sc.solver.hht_alpha)
+        };
+        let mut sim = Simulation::new(model, &q, &v, params, sc.solver.internal_step).unwrap();
+        (0..100)
+            .map(|_| {
+                sim.step(1e-3).unwrap();
+                let o = sim.outputs();
+                [
+                    o.bit_axial_velocity,
+                    o.bit_angular_velocity,
+                    o.weight_on_bit,
+                    o.surface_torque,
+                    o.hook_load,
+                ]
+            })
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (run(kept), run(plain));
+    for k in 0..5 {
+        let size = b.iter().map(|o| o[k].abs()).fold(0.0, f64::max);
+        let diff = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x[k] - y[k]).abs())
+            .fold(0.0, f64::max);
+        eprintln!("output {k}: largest difference {diff:.3e} of {size:.3e}");
+        assert!(diff <= 1e-5 * size, "output {k}: {diff:.3e} of {size:.3e}");
+    }
+}

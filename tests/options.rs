@@ -302,6 +302,7 @@ fn imbalance_jacobian_matches_finite_differences() {
                 c_vel: c[1],
                 c_pos: c[2],
                 w,
+                elements: true,
             };
             mdl.evaluate(0.0, &q, &v, &a, &mut i, &mut f, Some(t));
             for (x, d) in matrix.iter_mut().zip(dense(&pattern, &values)) {

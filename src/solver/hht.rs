@@ -316,6 +316,7 @@ impl Hht {
                 c_vel: 0.0,
                 c_pos: 0.0,
                 w: 0.0,
+                elements: true,
             }),
         );
         for (k, r) in hht.rhs.iter_mut().enumerate() {
@@ -589,6 +590,7 @@ impl Hht {
                     c_vel: gh,
                     c_pos: bh2,
                     w: 1.0 + p.alpha,
+                    elements: true,
                 })
             } else {
                 None
@@ -607,6 +609,7 @@ impl Hht {
                         c_vel: 0.0,
                         c_pos: 0.0,
                         w: 0.0,
+                        elements: true,
                     }),
                 );
             }

@@ -12,7 +12,7 @@ pub use hht::{Hht, HhtParams, HhtState, IterationMatrix, StepMemory, StepStats};
 use linear::ColumnRuns;
 pub(crate) use linear::SparseLu;
 pub use linear::SparsePattern;
-pub use statics::solve_statics;
+pub use statics::{Refresh, solve_statics, solve_statics_with};
 
 /// Where and how to add the iteration matrix
 /// `c_acc ∂I/∂q̈ + c_vel ∂I/∂q̇ + c_pos ∂I/∂q + w (c_vel ∂F/∂q̇ + c_pos ∂F/∂q)` over the free rows and
@@ -28,6 +28,9 @@ pub struct Tangent<'a> {
     pub c_pos: f64,
     /// Weight of the force part (1 + α in HHT).
     pub w: f64,
+    /// Whether the elements' part (inertia, elastic and damping tangents) is added; the loads'
+    /// part (imbalance, moments, contact, bit) always is.
+    pub elements: bool,
 }
 
 /// A committed step: its end time and length, and the state and forces there.

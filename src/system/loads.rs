@@ -34,7 +34,7 @@ impl Model {
             let mut fi = [0.0; ELEMENT_DOFS];
             let mut fe = [0.0; ELEMENT_DOFS];
             let c = &self.damping[e];
-            if let Some(t) = tangent.as_mut() {
+            if let Some(t) = tangent.as_mut().filter(|t| t.elements) {
                 let mut k = ElementMatrix::zeros();
                 el.add_inertia_tangent(&qe, &ve, &ae, [t.c_acc, t.c_vel, t.c_pos], &mut fi, &mut k);
                 el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);

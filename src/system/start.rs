@@ -7,7 +7,7 @@ use super::Model;
 use crate::Error;
 use crate::beam::NODE_DOFS;
 use crate::config::StartKind;
-use crate::solver::{self, Dynamics};
+use crate::solver::{self, Dynamics, Refresh};
 use crate::well::{EllipseSearch, Vec3};
 
 /// Where the run started: the bit law and the outputs measure the bit's rotation and axial
@@ -37,6 +37,17 @@ impl Model {
         q: &mut [f64],
         report: &mut dyn FnMut(&str),
     ) -> Result<Vec<f64>, Error> {
+        self.initial_state_with(how, q, Refresh::Loads, report)
+    }
+
+    /// [`Model::initial_state`] with the statics' iteration matrix refreshed as `refresh` says.
+    pub fn initial_state_with(
+        &mut self,
+        how: StartKind,
+        q: &mut [f64],
+        refresh: Refresh,
+        report: &mut dyn FnMut(&str),
+    ) -> Result<Vec<f64>, Error> {
         self.steady_drilling()?;
         let untwisted: Vec<f64> = q.iter().skip(3).step_by(NODE_DOFS).copied().collect();
         self.soft_string_guess(q);
@@ -51,7 +62,7 @@ impl Model {
                 let search = self.contact.as_mut().map(|c| {
                     std::mem::replace(&mut c.params.ellipse_search, EllipseSearch::Nearest)
                 });
-                let statics = solver::solve_statics(self, 0.0, q, &v, 1.0, report);
+                let statics = solver::solve_statics_with(self, 0.0, q, &v, 1.0, refresh, report);
                 if let (Some(c), Some(search)) = (self.contact.as_mut(), search) {
                     c.params.ellipse_search = search;
                 }

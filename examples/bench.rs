@@ -10,7 +10,11 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--compare] [--before]
+//!     [--compare] [--before] [--startup-only]
+//!
+//! First printed: the start-up of the default scenario (resources/default_scenario.json at the
+//! FMI inputs' start values), wall seconds from `Simulation::from_scenario` to the first step,
+//! the best of three; `--startup-only` stops there.
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
 //! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
@@ -117,9 +121,34 @@ fn statistics_row(label: &str, m: &Metrics, reference: Option<&Metrics>) {
     println!("  {label:<24} {}", text.join(" "));
 }
 
+/// Wall seconds from `Simulation::from_scenario` to the first step of the default scenario at
+/// the default inputs, the best of three runs.
+fn startup() -> f64 {
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/default_scenario.json");
+    let sc = drillstring::config::Scenario::from_file(&file).expect("default scenario");
+    let inputs = drillstring::system::Inputs::default();
+    (0..3)
+        .map(|_| {
+            let clock = std::time::Instant::now();
+            let sim = drillstring::simulation::Simulation::from_scenario(&sc, &inputs);
+            let wall = clock.elapsed().as_secs_f64();
+            sim.expect("default scenario's steady start");
+            wall
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let flag = |f: &str| args.iter().any(|a| a == f);
+    println!(
+        "start-up of the default scenario (from_scenario to the first step, best of 3): {:.3} s",
+        startup()
+    );
+    if flag("--startup-only") {
+        return;
+    }
     let value = |f: &str| {
         args.iter()
             .position(|a| a == f)

@@ -186,7 +186,9 @@ impl Newton {
             let Some(mut residual) = self.correction(model, t, q, v, refresh, part) else {
                 return outcome;
             };
-            if part == Part::Residual && !(largest(&self.rhs) <= CONTRACTION * last) {
+            // A NaN correction does not contract either.
+            let contracts = largest(&self.rhs) <= CONTRACTION * last;
+            if part == Part::Residual && !contracts {
                 match self.correction(model, t, q, v, refresh, Part::Loads) {
                     Some(r) => residual = r,
                     None => return outcome,

@@ -288,18 +288,22 @@ def osdc_architecture(imp, path, data):
         for j, el in enumerate(inner.get("CasingSectionElements") or []):
             where = f"CasingSections[{len(casings) - 1}].CasingSectionElements[{j}]"
             length = mean(el.get("SectionLength"), where + ".SectionLength")
-            d = mean(el.get("BodyID"), where + ".BodyID")
-            sections.append({"name": f"casing [{j}]", "top": md, "bottom": md + length,
-                             "diameter": d})  # fmt: skip
-            md += length
+            md = stacked(
+                sections, f"casing [{j}]", md, length, mean(el.get("BodyID"), where + ".BodyID")
+            )
     for j, hs in enumerate((data.get("OpenHoleSection") or {}).get("HoleSizes") or []):
         where = f"OpenHoleSection.HoleSizes[{j}]"
         length = mean(hs.get("Length"), where + ".Length")
-        d = mean(hs.get("HoleSize"), where + ".HoleSize")
-        sections.append({"name": f"open hole [{j}]", "top": md, "bottom": md + length,
-                         "diameter": d})  # fmt: skip
-        md += length
+        md = stacked(
+            sections, f"open hole [{j}]", md, length, mean(hs.get("HoleSize"), where + ".HoleSize")
+        )
     set_hole(imp, path, sections, "OSDC WellBoreArchitecture")
+
+
+def stacked(sections, name, md, length, diameter):
+    """Appends a section of `length` from `md` down; returns its bottom."""
+    sections.append({"name": name, "top": md, "bottom": md + length, "diameter": diameter})
+    return md + length
 
 
 def set_hole(imp, path, sections, kind):

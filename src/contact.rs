@@ -90,7 +90,8 @@ pub struct ContactMemory {
     /// Each point's largest normal force (N), friction force (N) and penetration (m).
     #[serde(with = "crate::packed_floats::arrays")]
     pub maxima: Vec<[f64; 3]>,
-    /// Under the stick law, each point's [`StickPoint`] as its 12 numbers; else empty.
+    /// Under the stick law, each point's stick memory as 12 numbers (centre, angle, the slip at
+    /// each of two walls, the two stuck flags); else empty.
     #[serde(with = "crate::packed_floats::arrays")]
     pub stick: Vec<[f64; 12]>,
 }
@@ -745,7 +746,7 @@ fn slip_velocity<S: Real>(n: &[S; 3], vel: &[S; 3], spin: S, txn: &[S; 3], rp: f
 /// The wall's force on the pipe centre and its torque about the pipe axis (docs/physics.md,
 /// "Contact with the wall" and "Static friction"):
 /// F_n = k δ^e + (c + c_HC δ^e) δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε)
-/// v_s/|v_s| with the contact point's slip v_s ([`slip_velocity`]), or under the stick law
+/// v_s/|v_s| with the contact point's slip v_s (docs/physics.md, P21), or under the stick law
 /// −μ F_n ζ with ζ the return-mapped trial slip `stick` gives (law, trial, holds); torque
 /// r_p (n × F_f)·T. Also the magnitudes F_n and |F_f|.
 #[allow(clippy::too_many_arguments)]

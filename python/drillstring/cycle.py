@@ -202,6 +202,36 @@ def soft_string(sc, mu, direction):
     return tension
 
 
+def soft_string_torque(sc, mu):
+    """The soft-string torque (N·m) the wall takes from a string rotating in its survey, the
+    block still: the tension from the bit up without axial friction, dT/ds = w cos θ, the wall
+    force per length N = √((T α′ sin θ)² + (w sin θ − T θ′)²) (Johancsik's, θ′ and α′ the
+    inclination's and azimuth's rates), and the torque Σ μ N r_p ds, r_p the section's OD/2."""
+    rho = sc.get("material", {}).get("density", 7850.0)
+    mud = sc.get("mud", {}).get("density", 0.0)
+    tops, md = [], 0.0
+    for sec in sc["string"]:
+        area = np.pi / 4.0 * (sec["od"] ** 2 - sec["id"] ** 2)
+        mass = sec.get("mass_per_length", rho * area)
+        tops.append((md, mass * GRAVITY * (1.0 - mud / rho), sec["od"] / 2.0))
+        md += sec["length"]
+    stations = sc["survey"]
+    md_s = np.array([p["md"] for p in stations])
+    inc = np.radians([p["inc_deg"] for p in stations])
+    azi = np.unwrap(np.radians([p["azi_deg"] for p in stations]))
+    ds = 0.01
+    s = np.arange(sc["bit_depth"] - ds / 2.0, 0.0, -ds)
+    theta, alpha = np.interp(s, md_s, inc), np.interp(s, md_s, azi)
+    dtheta, dalpha = np.gradient(theta, -ds), np.gradient(alpha, -ds)
+    tension, torque = 0.0, 0.0
+    for m, th, k, ka in zip(s, theta, dtheta, dalpha):
+        w, rp = next((w, r) for top, w, r in reversed(tops) if m >= top)
+        normal = np.hypot(tension * ka * np.sin(th), w * np.sin(th) - tension * k)
+        torque += mu * normal * rp * ds
+        tension += w * np.cos(th) * ds
+    return torque
+
+
 def broomstick(model, sc, folder):
     """Rows (depth, μ, pick-up, slack-off, rotating; the same three from the soft string)."""
     rows = []

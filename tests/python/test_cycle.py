@@ -56,3 +56,17 @@ def test_the_well_at_another_depth_ends_its_string_and_hole_at_the_bit():
     assert max(h["bottom"] for h in sc["hole"]) == 450.0
     assert [h["name"] for h in sc["hole"]] == ["casing"]
     assert J_WELL["bit_depth"] == 752.3, "the template is left as it was"
+
+
+@pytest.mark.parametrize("inc", [0.0, 30.0, 60.0])
+def test_the_soft_string_torque_in_a_straight_hole_is_its_closed_form(inc):
+    """No curvature: each section lies on the low side with N = w sin θ, so the torque is
+    Σ μ w sin θ r_p L, to 1e-4."""
+    sc, mu, th = straight(inc), 0.3, np.radians(inc)
+    expected = sum(
+        mu * np.sin(th) * s["od"] / 2 * s["length"]
+        * 7850.0 * np.pi / 4 * (s["od"] ** 2 - s["id"] ** 2) * cycle.GRAVITY
+        for s in sc["string"]
+    )  # fmt: skip
+    got = cycle.soft_string_torque(sc, mu)
+    assert got == pytest.approx(expected, rel=1e-4, abs=1e-9)

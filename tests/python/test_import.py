@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import COMMAND, FMU, Slave
-from drillstring.cycle import GRAVITY, soft_string
+from drillstring.cycle import GRAVITY, soft_string, soft_string_torque
 
 DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
 W = DATA / "witsml"
@@ -130,6 +130,14 @@ def test_the_imported_well_runs_and_hangs_its_soft_string_weight(imported, md, u
           f"soft string {soft / 1e3:.1f} kN; surface torque {rec['surface_torque'][-1]:.0f} N·m")  # fmt: skip
     assert hook + wob == pytest.approx(soft, rel=0.03)
     assert soft < sum(s.get("mass_per_length", 0) * s["length"] for s in sc["string"]) * GRAVITY
+    # The wall's torque, the surface torque less the bit's, against the soft string's at the
+    # FMU's friction coefficient. The soft string lays all of the string on the wall; the FMU's
+    # stiff string touches where it bends onto it: 20 % less here, 30 % allowed.
+    mu = float(next(v.start for v in md.modelVariables if v.name == "friction_coefficient"))
+    wall = float(np.mean(rec["surface_torque"][-50:] - rec["torque_on_bit"][-50:]))
+    soft_torque = soft_string_torque(est, mu)
+    print(f"wall torque {wall:.0f} N·m; soft string {soft_torque:.0f} N·m")
+    assert wall == pytest.approx(soft_torque, rel=0.3)
 
 
 def edited(tmp_path, source, old, new, count=1):

@@ -177,28 +177,39 @@ def hook_loads(model, scenario, mu):
     return up, down, turning
 
 
+SOFT_CELL = 0.01  # the soft-string integrals' cell (m)
+
+
+def soft_cells(sc):
+    """The string's 1 cm cells from the bit up, as arrays: inclination θ, its rate θ′ and the
+    azimuth's α′ along the MD (the survey interpolated linearly), the buoyed weight per length w
+    (a section's mass per length, else steel of its OD and ID) and the pipe radius OD/2."""
+    rho = sc.get("material", {}).get("density", 7850.0)
+    mud = sc.get("mud", {}).get("density", 0.0)
+    tops, md = [], 0.0
+    for sec in sc["string"]:
+        mass = sec.get("mass_per_length", rho * np.pi / 4.0 * (sec["od"] ** 2 - sec["id"] ** 2))
+        tops.append((md, mass * GRAVITY * (1.0 - mud / rho), sec["od"] / 2.0))
+        md += sec["length"]
+    stations = sc["survey"]
+    md_s = np.array([p["md"] for p in stations])
+    inc = np.radians([p["inc_deg"] for p in stations])
+    azi = np.unwrap(np.radians([p["azi_deg"] for p in stations]))
+    s = np.arange(sc["bit_depth"] - SOFT_CELL / 2.0, 0.0, -SOFT_CELL)
+    theta = np.interp(s, md_s, inc)
+    rates = [np.gradient(theta, -SOFT_CELL), np.gradient(np.interp(s, md_s, azi), -SOFT_CELL)]
+    section = [next(t for t in reversed(tops) if m >= t[0]) for m in s]
+    return theta, *rates, np.array([t[1] for t in section]), np.array([t[2] for t in section])
+
+
 def soft_string(sc, mu, direction):
     """The soft-string hook load (N) of the string moving along its planar survey, `direction`
     +1 up (pick-up), −1 down (slack-off), 0 rotating (no axial friction): dT/ds = w cos θ +
     direction μ |w sin θ − T dθ/ds| from the bit (T = 0) up, w the buoyed weight per length."""
-    rho = sc.get("material", {}).get("density", 7850.0)
-    mud = sc.get("mud", {}).get("density", 0.0)
-    tops, md = [], 0.0
-    for s in sc["string"]:
-        w = rho * np.pi / 4.0 * (s["od"] ** 2 - s["id"] ** 2) * GRAVITY * (1.0 - mud / rho)
-        tops.append((md, w))
-        md += s["length"]
-    stations = sc["survey"]
-    md_s = np.array([p["md"] for p in stations])
-    inc = np.radians([p["inc_deg"] for p in stations])
-    ds = 0.01
-    s = np.arange(sc["bit_depth"] - ds / 2.0, 0.0, -ds)
-    theta = np.interp(s, md_s, inc)
-    kappa = np.gradient(theta, -ds)
-    weight = np.array([next(w for top, w in reversed(tops) if m >= top) for m in s])
+    theta, kappa, _, weight, _ = soft_cells(sc)
     tension = 0.0
     for w, th, k in zip(weight, theta, kappa):
-        tension += (w * np.cos(th) + direction * mu * abs(w * np.sin(th) - tension * k)) * ds
+        tension += (w * np.cos(th) + direction * mu * abs(w * np.sin(th) - tension * k)) * SOFT_CELL
     return tension
 
 
@@ -207,28 +218,11 @@ def soft_string_torque(sc, mu):
     block still: the tension from the bit up without axial friction, dT/ds = w cos θ, the wall
     force per length N = √((T α′ sin θ)² + (w sin θ − T θ′)²) (Johancsik's, θ′ and α′ the
     inclination's and azimuth's rates), and the torque Σ μ N r_p ds, r_p the section's OD/2."""
-    rho = sc.get("material", {}).get("density", 7850.0)
-    mud = sc.get("mud", {}).get("density", 0.0)
-    tops, md = [], 0.0
-    for sec in sc["string"]:
-        area = np.pi / 4.0 * (sec["od"] ** 2 - sec["id"] ** 2)
-        mass = sec.get("mass_per_length", rho * area)
-        tops.append((md, mass * GRAVITY * (1.0 - mud / rho), sec["od"] / 2.0))
-        md += sec["length"]
-    stations = sc["survey"]
-    md_s = np.array([p["md"] for p in stations])
-    inc = np.radians([p["inc_deg"] for p in stations])
-    azi = np.unwrap(np.radians([p["azi_deg"] for p in stations]))
-    ds = 0.01
-    s = np.arange(sc["bit_depth"] - ds / 2.0, 0.0, -ds)
-    theta, alpha = np.interp(s, md_s, inc), np.interp(s, md_s, azi)
-    dtheta, dalpha = np.gradient(theta, -ds), np.gradient(alpha, -ds)
     tension, torque = 0.0, 0.0
-    for m, th, k, ka in zip(s, theta, dtheta, dalpha):
-        w, rp = next((w, r) for top, w, r in reversed(tops) if m >= top)
+    for th, k, ka, w, rp in zip(*soft_cells(sc)):
         normal = np.hypot(tension * ka * np.sin(th), w * np.sin(th) - tension * k)
-        torque += mu * normal * rp * ds
-        tension += w * np.cos(th) * ds
+        torque += mu * normal * rp * SOFT_CELL
+        tension += w * np.cos(th) * SOFT_CELL
     return torque
 
 

@@ -204,6 +204,25 @@ struct Section {
     axis: Vec3,
 }
 
+impl Section {
+    /// The walls a pipe of radius `rp` centred at `centre` touches, as `search` finds them.
+    fn gaps(
+        &self,
+        search: EllipseSearch,
+        centre: [f64; 3],
+        rp: f64,
+    ) -> (crate::well::WallGap, Option<crate::well::WallGap>) {
+        let d = Vec3::from(centre) - self.origin;
+        self.shape
+            .gaps_by(search, [d.dot(&self.e1), d.dot(&self.e2)], rp)
+    }
+
+    /// A wall's outward normal in global axes.
+    fn normal(&self, gap: &crate::well::WallGap) -> Vec3 {
+        self.e1 * gap.normal[0] + self.e2 * gap.normal[1]
+    }
+}
+
 /// All contact points of a string in a hole.
 #[derive(Clone, Debug)]
 pub struct WallContact {
@@ -280,12 +299,8 @@ impl WallContact {
         let stick = *stick;
         memory.resize(n, StickPoint::default());
         self.visit_sticks(string, q, v, |m, w, f| {
-            let size = dot(&f.slip, &f.slip).sqrt();
-            if size > 0.0 {
-                let g = (size / eps).tanh() / size;
-                m.slip[w] = f.slip.map(|x| x * g);
-            }
-            m.stuck[w] = stick.holds(false, size);
+            m.slip[w] = tanh_sign(f.slip, eps);
+            m.stuck[w] = stick.holds(false, dot(&f.slip, &f.slip).sqrt());
         });
     }
 
@@ -340,15 +355,12 @@ impl WallContact {
                     ..StickPoint::default()
                 };
                 let Some(sec) = &p.section else { continue };
-                let d = Vec3::from(centre) - sec.origin;
-                let (gap, second) = sec
-                    .shape
-                    .gaps_by(search, [d.dot(&sec.e1), d.dot(&sec.e2)], rp);
+                let (gap, second) = sec.gaps(search, centre, rp);
                 for (w, g) in std::iter::once(gap).chain(second).enumerate() {
                     if g.penetration <= 0.0 {
                         continue;
                     }
-                    let n3 = sec.e1 * g.normal[0] + sec.e2 * g.normal[1];
+                    let n3 = sec.normal(&g);
                     let n = [n3.x, n3.y, n3.z];
                     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
                     let txn = cross(&axis, &n);
@@ -519,9 +531,7 @@ impl WallContact {
                     ..ContactState::default()
                 };
                 let Some(sec) = &p.section else { continue };
-                let d = Vec3::from(p.at.centre(&qe)) - sec.origin;
-                let c = [d.dot(&sec.e1), d.dot(&sec.e2)];
-                let (gap, second) = sec.shape.gaps_by(par.ellipse_search, c, rp);
+                let (gap, second) = sec.gaps(par.ellipse_search, p.at.centre(&qe), rp);
                 state.penetration = gap.penetration;
                 if gap.penetration <= 0.0 {
                     continue;
@@ -596,30 +606,30 @@ fn wall_load<const DUAL: bool>(
     jacobian: Option<(f64, f64, &mut ElementMatrix)>,
 ) -> Option<PointLoad> {
     let (p, sec, gap, rp) = (at.p, at.sec, at.gap, at.rp);
-    let n3 = sec.e1 * gap.normal[0] + sec.e2 * gap.normal[1];
+    let n3 = sec.normal(gap);
     let t3 = sec.e2 * gap.normal[0] - sec.e1 * gap.normal[1];
     let vel = p.at.centre(at.ve);
     let spin = p.at.angle(at.ve);
     let axis = [sec.axis.x, sec.axis.y, sec.axis.z];
     let n = [n3.x, n3.y, n3.z];
-    // The stick law's motion since the last step (the centre's and the angle's), and whether
-    // the point holds up to the static force.
-    let holds = at.stick.is_some_and(|(law, m, w)| {
-        let slip = slip_velocity(&n, &vel, spin, &cross(&axis, &n), rp);
-        law.holds(m.stuck[w], dot(&slip, &slip).sqrt())
-    });
-    let (moved, turned) = at.stick.map_or(([0.0; 3], 0.0), |(_, m, _)| {
+    // Under the stick law: the point's motion since the last step (the centre's and the
+    // angle's), T × n, and whether the point holds up to the static force.
+    let motion = at.stick.map(|(law, m, w)| {
+        let txn = cross(&axis, &n);
+        let slip = slip_velocity(&n, &vel, spin, &txn, rp);
         let c = p.at.centre(at.qe);
-        (
-            std::array::from_fn(|i| c[i] - m.centre[i]),
-            p.at.angle(at.qe) - m.angle,
-        )
+        let moved: [f64; 3] = std::array::from_fn(|i| c[i] - m.centre[i]);
+        let holds = law.holds(m.stuck[w], dot(&slip, &slip).sqrt());
+        (moved, p.at.angle(at.qe) - m.angle, txn, holds)
     });
     if jacobian.is_none() && !DUAL {
-        let stick = at.stick.map(|(law, m, w)| {
-            let trial = m.trial(w, moved, turned, (&n, &cross(&axis, &n)), rp, law.distance);
-            (law, trial, holds)
-        });
+        let stick = at
+            .stick
+            .zip(motion)
+            .map(|((law, m, w), (moved, turned, txn, holds))| {
+                let trial = m.trial(w, moved, turned, (&n, &txn), rp, law.distance);
+                (law, trial, holds)
+            });
         let (force, torque, [normal, friction]) =
             contact_load(gap.penetration, &n, &vel, spin, &axis, rp, par, stick)?;
         return Some(PointLoad {
@@ -637,19 +647,22 @@ fn wall_load<const DUAL: bool>(
     let normal: [Dual<f64, 8>; 3] = std::array::from_fn(|i| {
         Dual::cst(n3[i]) + lin3(&du, &(t3 * (gap.curvature_factor * t3[i])))
     });
-    let stick = at.stick.map(|(law, m, w)| {
-        let txn = cross(&axis.map(Dual::cst), &normal);
-        let d_centre = std::array::from_fn(|i| Dual::cst(moved[i]) + du[i]);
-        let trial = m.trial(
-            w,
-            d_centre,
-            Dual::cst(turned) + x[7],
-            (&normal, &txn),
-            rp,
-            law.distance,
-        );
-        (law, trial, holds)
-    });
+    let stick = at
+        .stick
+        .zip(motion)
+        .map(|((law, m, w), (moved, turned, _, holds))| {
+            let txn = cross(&axis.map(Dual::cst), &normal);
+            let d_centre = std::array::from_fn(|i| Dual::cst(moved[i]) + du[i]);
+            let trial = m.trial(
+                w,
+                d_centre,
+                Dual::cst(turned) + x[7],
+                (&normal, &txn),
+                rp,
+                law.distance,
+            );
+            (law, trial, holds)
+        });
     let (force, torque, [normal_size, friction]) = contact_load(
         delta,
         &normal,
@@ -743,6 +756,19 @@ fn slip_velocity<S: Real>(n: &[S; 3], vel: &[S; 3], spin: S, txn: &[S; 3], rp: f
     std::array::from_fn(|i| vel[i] - n[i] * ddot + txn[i] * spin * S::cst(rp))
 }
 
+/// The tanh law's friction direction and size, tanh(|v_s|/v_ε) v_s/|v_s| (docs/physics.md, P22).
+fn tanh_sign<S: Real>(slip: [S; 3], eps: f64) -> [S; 3] {
+    let x2 = dot(&slip, &slip);
+    // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
+    let g = if x2.value() < (1e-4 * eps).powi(2) {
+        (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
+    } else {
+        let x = x2.sqrt();
+        (x / S::cst(eps)).tanh() / x
+    };
+    slip.map(|v| v * g)
+}
+
 /// The wall's force on the pipe centre and its torque about the pipe axis (docs/physics.md,
 /// "Contact with the wall" and "Static friction"):
 /// F_n = k δ^e + (c + c_HC δ^e) δ̇ (none if ≤ 0) along −n; friction −μ F_n tanh(|v_s|/v_ε)
@@ -769,19 +795,7 @@ pub fn contact_load<S: Real>(
     let scale = -S::cst(p.friction) * normal;
     let sign: [S; 3] = match stick {
         Some((law, trial, holds)) => law.sign(trial, holds).0,
-        None => {
-            let slip = slip_velocity(n, vel, spin, &txn, rp);
-            let x2 = dot(&slip, &slip);
-            let eps = p.slip_velocity;
-            // tanh(x/ε)/x, by its series near 0 where the quotient is 0/0.
-            let g = if x2.value() < (1e-4 * eps).powi(2) {
-                (S::cst(1.0) - x2 / S::cst(3.0 * eps * eps)) / S::cst(eps)
-            } else {
-                let x = x2.sqrt();
-                (x / S::cst(eps)).tanh() / x
-            };
-            slip.map(|v| v * g)
-        }
+        None => tanh_sign(slip_velocity(n, vel, spin, &txn, rp), p.slip_velocity),
     };
     let friction: [S; 3] = sign.map(|z| z * scale);
     let force = std::array::from_fn(|i| friction[i] - n[i] * normal);

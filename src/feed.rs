@@ -65,9 +65,9 @@ impl Autodriller {
     /// One control step of length h with the hook load measured now: the block velocity.
     /// The integral stops while the command is saturated and the error would push it further.
     /// While the bit is `off_bottom` with the block still the zero follows the filtered hook
-    /// load, as a driller zeroes the WOB indicator rotating off bottom; an engaged autodriller lowers the string at its
-    /// largest velocity until the bit tags. Released (`released` the feed in
-    /// effect), the command follows that feed, so that engaging again is bumpless.
+    /// load, as a driller zeroes the WOB indicator rotating off bottom; an engaged autodriller
+    /// lowers the string at its largest velocity until the bit tags. Released (`released` the
+    /// feed in effect), the command follows that feed, so that engaging again is bumpless.
     pub fn update(
         &mut self,
         h: f64,

@@ -21,8 +21,8 @@ pub enum FrictionLaw {
     Stick,
 }
 
-/// The stick law's constants: the scenario keys `friction.static_ratio` and
-/// `friction.stick_distance`.
+/// The stick law's constants: the scenario keys `friction.static_ratio`,
+/// `friction.stick_distance` and `friction.stick_velocity`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stick {
     /// μ_s/μ_k ≥ 1: how much more a stuck contact holds than a sliding one carries.

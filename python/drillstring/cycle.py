@@ -105,18 +105,17 @@ def run_cycle(model, scenario, horizon):
 def plot_cycle(r, starts, path, title):
     t = r["time"]
     panels = [
-        ("hook load (kN)", [("hook load", r["hook_load"] * KN)], "kN"),
-        ("WOB (kN)", [("weight on bit", r["weight_on_bit"] * KN)], "kN"),
-        ("surface torque (kN·m)", [("surface torque", r["surface_torque"] * KN)], "kN·m"),
-        ("bit speed (rpm)", [("bit", r["bit_angular_velocity"] * RPM)], "rpm"),
-        ("block position (m, down)", [("block", r["block_position"])], None),
+        ("hook load (kN)", r["hook_load"] * KN, "kN"),
+        ("WOB (kN)", r["weight_on_bit"] * KN, "kN"),
+        ("surface torque (kN·m)", r["surface_torque"] * KN, "kN·m"),
+        ("bit speed (rpm)", r["bit_angular_velocity"] * RPM, "rpm"),
+        ("block position (m, down)", r["block_position"], None),
     ]
     fig, axes = plt.subplots(len(panels), 1, figsize=(10, 12), sharex=True)
-    for ax, (label, curves, unit) in zip(axes, panels):
-        for name, y in curves:
-            ax.plot(t, y, label=name)
+    for ax, (label, y, unit) in zip(axes, panels):
+        ax.plot(t, y)
         if unit is not None:
-            plots.set_limits(ax, np.concatenate([y for _, y in curves]), unit)
+            plots.set_limits(ax, y, unit)
         ax.set_ylabel(label)
         for phase, t0 in starts:
             ax.axvline(t0, color="0.6", lw=0.6, ls=":")

@@ -105,6 +105,8 @@ fn detournay(rpm: f64, wob: f64, horizon: f64) {
         wob_setpoint: wob,
         block_velocity: 0.0,
         autodriller: true,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).expect("start");
     let r = run(&mut sim, horizon, 1e-2, &|_| inputs);

@@ -24,6 +24,7 @@
     <Unit name="s/rad"><BaseUnit s="1" rad="-1"/></Unit>
     <Unit name="s2/rad2"><BaseUnit s="2" rad="-2"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="m3/s"><BaseUnit m="3" s="-1"/><DisplayUnit name="L/min" factor="60000"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/><DisplayUnit name="MPa" factor="1e-6"/></Unit>
     <Unit name="m/N"><BaseUnit kg="-1" s="2"/></Unit>
     <Unit name="B"><DisplayUnit name="GB" factor="1e-9"/></Unit>
@@ -268,6 +269,30 @@
     <!-- 77 --><ScalarVariable name="block_position" valueReference="58" causality="output" variability="continuous" initial="calculated" description="the travelling block's travel from its position at the start, positive down (negative: picked up); at most 30 m up">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 78 --><ScalarVariable name="flow_rate" valueReference="4" causality="input" variability="continuous" description="mud flow pumped through the string (in the mud rig Hydraulics.bit_flow_rate); it turns a mud motor, if the string table's last section is one, and does nothing else">
+      <Real unit="m3/s" displayUnit="L/min" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 79 --><ScalarVariable name="motor_speed" valueReference="59" causality="output" variability="continuous" initial="calculated" description="the mud motor's rotor speed relative to its housing (the bit turns at the string's speed plus this); 0 without a motor">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 80 --><ScalarVariable name="motor_differential_pressure" valueReference="60" causality="output" variability="continuous" initial="calculated" description="the pressure drop across the mud motor, from its flow and rotor speed (in the mud rig to Hydraulics.motor_differential_pressure); 0 without a motor">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- 81 --><ScalarVariable name="mud_motor_torque" valueReference="61" causality="output" variability="continuous" initial="calculated" description="the mud motor's torque on its rotor, from its differential pressure; 0 without a motor">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- 82 --><ScalarVariable name="autodriller_mode" valueReference="302" causality="input" variability="discrete" description="what the autodriller holds, as drillers and OSDC's Rig schema name the modes: 1 wob (wob_setpoint, from the surface WOB), 2 rop (rop_setpoint: the block fed at that rate), 3 torque (torque_setpoint, from the surface torque), 4 differential_pressure (differential_pressure_setpoint, from the mud motor's differential pressure; needs a motor). The steady start of modes 3 and 4 is at wob_setpoint. May change between steps, bumplessly">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- 83 --><ScalarVariable name="rop_setpoint" valueReference="5" causality="input" variability="continuous" description="the rate of penetration the autodriller feeds at in autodriller_mode 2 (rop), at most max_block_velocity">
+      <Real unit="m/s" min="0" max="1" start="0.007"/>
+    </ScalarVariable>
+    <!-- 84 --><ScalarVariable name="torque_setpoint" valueReference="6" causality="input" variability="continuous" description="the surface torque the autodriller holds in autodriller_mode 3 (torque)">
+      <Real unit="N.m" displayUnit="kN.m" min="0" start="10000"/>
+    </ScalarVariable>
+    <!-- 85 --><ScalarVariable name="differential_pressure_setpoint" valueReference="7" causality="input" variability="continuous" description="the mud motor's differential pressure the autodriller holds in autodriller_mode 4 (differential_pressure)">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="2000000"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -310,6 +335,9 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="77" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -351,6 +379,9 @@
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="77"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

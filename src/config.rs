@@ -14,6 +14,7 @@ use crate::Error;
 use crate::constants::{self as c, Constant};
 use crate::contact::ContactParams;
 use crate::friction::{FrictionLaw, Stick};
+use crate::motor::Motor;
 use crate::solver::HhtParams;
 use crate::string::Material;
 use crate::well::{EllipseSearch, check_apart, check_station_order};
@@ -115,6 +116,10 @@ pub struct StringEntry {
     /// `od`/2; docs/physics.md, "Mass imbalance").
     #[serde(default)]
     pub eccentricity: f64,
+    /// A mud motor's data: the section is a positive-displacement motor whose rotor turns the
+    /// bit (the last section, or the one above the bit's; docs/physics.md, "The mud motor").
+    #[serde(default)]
+    pub motor: Option<Motor>,
 }
 
 /// A survey station: the key `survey[i]`, or a line of `survey_csv`.
@@ -607,6 +612,20 @@ impl Scenario {
                 check(&f("inertia_per_length"), j, 0.0, false, 1e4)?;
             }
             check(&f("eccentricity"), s.eccentricity, 0.0, true, s.od / 2.0)?;
+            if let Some(m) = &s.motor {
+                if i + 2 < self.string.len() {
+                    return err(format!(
+                        "{}: a mud motor must be directly above the bit (the last section or \
+                         the one above it)",
+                        f("motor")
+                    ));
+                }
+                if self.string[i + 1..].iter().any(|s| s.motor.is_some()) {
+                    return err("string: one mud motor at most".into());
+                }
+                m.check()
+                    .map_err(|e| Error::Scenario(format!("string[{i}].{e}")))?;
+            }
         }
         let survey = match &self.survey {
             Some(v) if !v.is_empty() => v,

@@ -4,7 +4,7 @@
 
 use crate::Error;
 use crate::bit::{BitLaw, BitLoad, BitState, BitStick, Cut, Feed, Steady};
-use crate::feed::Autodriller;
+use crate::feed::{Autodriller, Measured, Setpoints};
 use crate::friction::Stick;
 use crate::indicators::{SpeedWindow, mechanical_specific_energy};
 
@@ -177,7 +177,8 @@ impl Drilling {
         t: f64,
         h: f64,
         s: &BitState,
-        hook_load: f64,
+        measured: &Measured,
+        target: (f64, &Setpoints),
         released: Option<f64>,
     ) {
         let st = &mut self.state;
@@ -194,7 +195,7 @@ impl Drilling {
         }
         let off_bottom = st.load.wob <= 0.0;
         if let Some(a) = st.autodriller.as_mut() {
-            a.update(h, hook_load, s.wob_setpoint, off_bottom, released);
+            a.update(h, measured, target, off_bottom, released);
         }
     }
 

@@ -21,6 +21,7 @@ pub mod friction;
 pub mod imbalance;
 pub mod indicators;
 pub mod lanes;
+pub mod motor;
 pub mod packed_floats;
 pub mod signal;
 pub mod simulation;

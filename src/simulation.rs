@@ -9,7 +9,7 @@ use crate::budget;
 use crate::config::{Scenario, StartKind};
 use crate::drilling::DrillingOutputs;
 use crate::solver::{self, Hht, HhtParams};
-use crate::system::{Inputs, MAX_PULL_UP, Model, ModelState, ReferenceKernels};
+use crate::system::{Inputs, MAX_PULL_UP, Model, ModelState, MotorState, ReferenceKernels};
 use crate::well::Vec3;
 
 /// The observable state (docs/fmi.md, "Outputs"), SI: the FMI outputs of the same names.
@@ -54,6 +54,8 @@ pub struct Outputs {
     /// The drilling indicators: ROP, depth of cut, MSE, stick-slip index, bit on bottom
     /// (docs/drilling.md).
     pub drilling: DrillingOutputs,
+    /// The mud motor's rotor speed, differential pressure and torque (zero without a motor).
+    pub motor: MotorState,
 }
 
 /// Everything a run's future depends on, for FMU state save/restore and serialization: the
@@ -96,7 +98,7 @@ impl Simulation {
     ) -> Result<Self, Error> {
         model.start_at(q0, v0);
         let hht = Hht::new(&mut model, 0.0, q0, v0, params)?;
-        model.start_feed(model.hook_load(|i| hht.reaction(i)));
+        model.start_feed(&model.measured(|i| hht.reaction(i), v0));
         Ok(Simulation {
             model,
             hht,
@@ -307,8 +309,8 @@ impl Simulation {
         Outputs {
             bit_depth: m.path().project_near(&pos, md_hint),
             bit_axial_velocity: vel.dot(&bit_axis),
-            bit_rotation_angle: q[b + 3] - m.origin().bit_angle,
-            bit_angular_velocity: v[b + 3],
+            bit_rotation_angle: bit.angle,
+            bit_angular_velocity: bit.spin,
             bit_north: pos.x,
             bit_east: pos.y,
             bit_tvd: pos.z,
@@ -324,6 +326,7 @@ impl Simulation {
             block_position: self.block_position(),
             steps_taken: self.hht.steps_taken() as f64,
             drilling,
+            motor: m.motor_state(v).unwrap_or_default(),
         }
     }
 }

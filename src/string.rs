@@ -14,6 +14,7 @@ use crate::Error;
 use crate::beam::{
     ELEMENT_DOFS, Element, ElementMatrix, ElementVector, GaussFrame, NODE_DOFS, SectionProps,
 };
+use crate::motor::Motor;
 use crate::solver::SparsePattern;
 use crate::well::WellPath;
 
@@ -32,6 +33,8 @@ pub struct SectionSpec {
     pub mass_per_length: Option<f64>,
     /// Polar mass moment of inertia per length (kg·m); derived when absent.
     pub inertia_per_length: Option<f64>,
+    /// A mud motor's data if the section is one: the last section, or the one above the bit's.
+    pub motor: Option<Motor>,
 }
 
 /// The pipe material.
@@ -317,7 +320,20 @@ impl DrillString {
         if let Some(last) = node_md.last_mut() {
             *last = bit_md;
         }
-        let (pattern, positions) = chain_pattern(elements.len())?;
+        let motors: Vec<usize> = (0..sections.len())
+            .filter(|&k| sections[k].motor.is_some())
+            .collect();
+        if let Some(&k) = motors.iter().find(|&&k| k + 2 < sections.len()) {
+            return Err(Error::Mesh(format!(
+                "string[{k}].motor: a mud motor must be directly above the bit (the last \
+                 section or the one above it)"
+            )));
+        }
+        if motors.len() > 1 {
+            return Err(Error::Mesh("string: one mud motor at most".into()));
+        }
+        let rotor = !motors.is_empty();
+        let (pattern, positions) = chain_pattern(elements.len(), rotor)?;
         let top = path.at(node_md[0]);
         Ok(DrillString {
             top_basis: nalgebra::Matrix3::from_columns(&[top.normal1, top.normal2, top.tangent]),
@@ -335,9 +351,17 @@ impl DrillString {
         self.node_md.len()
     }
 
-    /// Number of global coordinates.
+    /// Number of global coordinates: the nodes', then the motor's rotor angle if there is one.
     pub fn dofs(&self) -> usize {
-        NODE_DOFS * self.nodes()
+        NODE_DOFS * self.nodes() + usize::from(self.motor().is_some())
+    }
+
+    /// The mud motor above the bit and the index of its rotor's angle relative to the housing
+    /// (docs/physics.md, "The mud motor"), if the last section or the one above it (the bit's)
+    /// is a motor.
+    pub fn motor(&self) -> Option<(usize, Motor)> {
+        let motor = self.sections.iter().rev().take(2).find_map(|s| s.motor)?;
+        Some((NODE_DOFS * self.nodes(), motor))
     }
 
     /// Pattern of the iteration matrix over the free coordinates.
@@ -419,19 +443,28 @@ impl DrillString {
 type ChainPattern = (SparsePattern, Vec<[u32; ELEMENT_DOFS * ELEMENT_DOFS]>);
 
 /// Pattern of a chain of `n_el` elements over the free coordinates (global index minus
-/// [`FIRST_FREE`]), and each element's map from its 14×14 entries to value positions.
-fn chain_pattern(n_el: usize) -> Result<ChainPattern, Error> {
-    let n = NODE_DOFS * (n_el + 1) - FIRST_FREE;
+/// [`FIRST_FREE`]), with a motor's rotor angle after the nodes (coupled to the bit node) if
+/// `rotor`, and each element's map from its 14×14 entries to value positions.
+fn chain_pattern(n_el: usize, rotor: bool) -> Result<ChainPattern, Error> {
+    let nodes = NODE_DOFS * (n_el + 1);
+    let n = nodes + usize::from(rotor) - FIRST_FREE;
     let mut columns = Vec::new();
     reserve(&mut columns, n, "the matrix columns")?;
     columns.resize(n, Vec::new());
-    for e in 0..n_el {
-        let free: Vec<usize> = (NODE_DOFS * e..NODE_DOFS * e + ELEMENT_DOFS)
+    let mut couple = |first: usize, end: usize| {
+        let free: Vec<usize> = (first..end)
             .filter_map(|g| g.checked_sub(FIRST_FREE))
             .collect();
         for &c in &free {
             columns[c].extend_from_slice(&free);
         }
+    };
+    for e in 0..n_el {
+        couple(NODE_DOFS * e, NODE_DOFS * e + ELEMENT_DOFS);
+    }
+    if rotor {
+        // The bit's load couples the rotor angle to the bit node's position and rotation.
+        couple(nodes - NODE_DOFS, nodes + 1);
     }
     let mut col_ptr = Vec::new();
     reserve(&mut col_ptr, n + 1, "the matrix columns")?;

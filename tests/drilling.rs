@@ -46,6 +46,8 @@ fn torque_and_drag_match_the_soft_string_model() {
         wob_setpoint: 50e3,
         block_velocity: 0.0035,
         autodriller: false,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let bit = PaperBit {
         kf: 0.0,
@@ -134,6 +136,8 @@ fn stick_slip_at_low_speed_and_not_at_high_speed() {
             wob_setpoint: 50e3,
             block_velocity: 0.0,
             autodriller: true,
+            flow_rate: 0.0,
+            setpoints: drillstring::feed::Setpoints::DEFAULT,
         };
         let string = mesh();
         let q = string.reference_coordinates(&path);

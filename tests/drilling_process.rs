@@ -68,6 +68,8 @@ fn detournay_steady_state_matches_the_analytic_values() {
         wob_setpoint: 40e3,
         block_velocity: 0.0,
         autodriller: true,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     let r = run(&mut sim, 20.0, &|_| inputs);
@@ -118,6 +120,8 @@ fn detournay_stick_slip_at_low_speed_and_the_index_by_hand() {
         wob_setpoint: 100e3,
         block_velocity: 0.0,
         autodriller: true,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     let mut r = run(&mut sim, 20.0, &|_| inputs);
@@ -221,6 +225,8 @@ fn bit_bounce_gives_no_load_and_no_cutting() {
         wob_setpoint: 0.0,
         block_velocity: 0.001,
         autodriller: false,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let mut sim = Simulation::from_scenario(&sc, &drilling).unwrap();
     let lift = move |t: f64| Inputs {
@@ -271,6 +277,8 @@ fn restore_repeats_a_detournay_run_bit_for_bit() {
         wob_setpoint: 50e3,
         block_velocity: 0.0,
         autodriller: true,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     };
     let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
     run(&mut sim, 1.0, &|_| inputs);

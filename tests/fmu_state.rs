@@ -89,7 +89,7 @@ fn short_string() -> (Model, Hht) {
         ..HhtParams::with_alpha(sc.solver.hht_alpha)
     };
     let hht = Hht::new(&mut model, 0.0, &q, &v, params).unwrap();
-    model.start_feed(model.hook_load(|i| hht.reaction(i)));
+    model.start_feed(&model.measured(|i| hht.reaction(i), &v));
     (model, hht)
 }
 
@@ -244,7 +244,7 @@ fn shape(v: &Value) -> String {
 /// The serialized state's layout, recorded with the format version it is written under. A
 /// change of the state's types changes the layout's hash: bump `state_format::VERSION` and
 /// record both here.
-const LAYOUT: (u32, u32) = (5, 0x315e_ede4);
+const LAYOUT: (u32, u32) = (6, 0x0300_aed4);
 
 #[test]
 fn the_format_version_follows_the_layout_and_unknown_fields_are_refused() {

@@ -13,6 +13,8 @@ const INPUTS: Inputs = Inputs {
     wob_setpoint: 50e3,
     block_velocity: 0.0,
     autodriller: true,
+    flow_rate: 0.0,
+    setpoints: drillstring::feed::Setpoints::DEFAULT,
 };
 /// Communication step and horizon (s); the statistics are over the last half.
 const DT: f64 = 2e-3;

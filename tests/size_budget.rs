@@ -44,6 +44,8 @@ fn inputs() -> Inputs {
         wob_setpoint: 100e3,
         block_velocity: 0.0,
         autodriller: true,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     }
 }
 

@@ -19,6 +19,8 @@ const DRILLING: Inputs = Inputs {
     wob_setpoint: 0.0,
     block_velocity: 0.001,
     autodriller: false,
+    flow_rate: 0.0,
+    setpoints: drillstring::feed::Setpoints::DEFAULT,
 };
 
 /// The block lifts the string by 10 cm at 1 s and lowers it again at 3 s: the bit leaves the

@@ -70,6 +70,8 @@ fn running_simulation(params: HhtParams, internal_step: f64) -> Simulation {
         wob_setpoint: 2e4,
         block_velocity: 0.01,
         autodriller: false,
+        flow_rate: 0.0,
+        setpoints: drillstring::feed::Setpoints::DEFAULT,
     });
     Simulation::steady(model, q, params, internal_step).unwrap()
 }

@@ -126,6 +126,8 @@ pub fn all(scale: f64) -> Vec<Regime> {
                 wob_setpoint: 0.0,
                 block_velocity: 1e-3,
                 autodriller: false,
+                flow_rate: 0.0,
+                setpoints: drillstring::feed::Setpoints::DEFAULT,
             },
             drive: None,
             schedule: Some(lift_and_land),

@@ -18,7 +18,8 @@
 //!
 //! Version 2 (before this envelope) was the magic, the version and the payload; version 3 the
 //! envelope around the layout before the model's state became one value (Model::save); version
-//! 4 the layout before the stick law's memories and the autodriller input.
+//! 4 the layout before the stick law's memories and the autodriller input; version 5 the layout
+//! before the mud motor's flow and the autodriller's modes.
 
 use std::fmt;
 
@@ -26,7 +27,7 @@ use std::fmt;
 /// apart).
 pub const MAGIC: &[u8; 8] = b"DSFMUST\0";
 /// The format version written and the only one read.
-pub const VERSION: u32 = 5;
+pub const VERSION: u32 = 6;
 
 /// What did not match when reading a serialized state.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -10,6 +10,7 @@ mod outputs;
 mod parameters;
 
 use crate::config::{BitLawKind, Scenario};
+use crate::feed::{Mode, Setpoints};
 use crate::simulation::{Outputs, SavedState, Simulation};
 use crate::system::Inputs;
 use fmi2::{Causality, Error, Phase, Variable};
@@ -134,6 +135,13 @@ impl Drillstring {
             wob_setpoint: start(vr::WOB_SETPOINT),
             block_velocity: start(vr::BLOCK_VELOCITY),
             autodriller: start(vr::AUTODRILLER) != 0.0,
+            flow_rate: start(vr::FLOW_RATE),
+            setpoints: Setpoints {
+                mode: Mode::from_input(start(vr::AUTODRILLER_MODE)).unwrap_or_default(),
+                rop: start(vr::ROP_SETPOINT),
+                torque: start(vr::TORQUE_SETPOINT),
+                differential_pressure: start(vr::DIFFERENTIAL_PRESSURE_SETPOINT),
+            },
         }
     }
 
@@ -186,8 +194,9 @@ impl Drillstring {
         let (sim, sc) = self
             .scenario()
             .and_then(|sc| {
-                Simulation::from_scenario_reporting(&sc, &self.inputs, progress)
-                    .map(|sim| (sim, sc))
+                let sim = Simulation::from_scenario_reporting(&sc, &self.inputs, progress)?;
+                sim.model().check_inputs(&self.inputs)?;
+                Ok((sim, sc))
             })
             .map_err(|e| Error::new(format!("initialization: {e}")))?;
         self.built_from = scenario_hash(&sc);
@@ -239,6 +248,11 @@ impl fmi2::Model for Drillstring {
                 vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed,
                 vr::WOB_SETPOINT => self.inputs.wob_setpoint,
                 vr::AUTODRILLER => f64::from(u8::from(self.inputs.autodriller)),
+                vr::FLOW_RATE => self.inputs.flow_rate,
+                vr::AUTODRILLER_MODE => self.inputs.setpoints.mode.input(),
+                vr::ROP_SETPOINT => self.inputs.setpoints.rop,
+                vr::TORQUE_SETPOINT => self.inputs.setpoints.torque,
+                vr::DIFFERENTIAL_PRESSURE_SETPOINT => self.inputs.setpoints.differential_pressure,
                 _ => self.inputs.block_velocity,
             },
             Causality::Output => outputs::value(&self.outputs, &self.sensors, v.vr),
@@ -253,11 +267,17 @@ impl fmi2::Model for Drillstring {
     }
 
     fn set_number(&mut self, v: &Variable, x: f64, phase: Phase) -> Result<(), Error> {
+        let before = self.inputs;
         match v.vr {
             vr::TOP_DRIVE_SPEED => self.inputs.top_drive_speed = x,
             vr::WOB_SETPOINT => self.inputs.wob_setpoint = x,
             vr::BLOCK_VELOCITY => self.inputs.block_velocity = x,
             vr::AUTODRILLER => self.inputs.autodriller = x != 0.0,
+            vr::FLOW_RATE => self.inputs.flow_rate = x,
+            vr::AUTODRILLER_MODE => self.inputs.setpoints.mode = Mode::from_input(x)?,
+            vr::ROP_SETPOINT => self.inputs.setpoints.rop = x,
+            vr::TORQUE_SETPOINT => self.inputs.setpoints.torque = x,
+            vr::DIFFERENTIAL_PRESSURE_SETPOINT => self.inputs.setpoints.differential_pressure = x,
             r => {
                 self.overrides[index(r)] = Some(x);
                 self.sim = None;
@@ -267,6 +287,10 @@ impl fmi2::Model for Drillstring {
             // Inputs change the steady start: build it again when asked.
             self.sim = None;
         } else if let Some(sim) = self.sim.as_mut() {
+            if let Err(e) = sim.model().check_inputs(&self.inputs) {
+                self.inputs = before;
+                return Err(e.into());
+            }
             sim.model_mut().set_inputs(&self.inputs);
         }
         Ok(())

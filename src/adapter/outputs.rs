@@ -69,6 +69,9 @@ pub fn value(o: &Outputs, sensors: &Sensors, r: u32) -> f64 {
         vr::BLOCK_POSITION => o.block_position,
         vr::STEPS_TAKEN => o.steps_taken,
         vr::BIT_ON_BOTTOM => f64::from(u8::from(o.drilling.on_bottom)),
+        vr::MOTOR_SPEED => o.motor.speed,
+        vr::MOTOR_DIFFERENTIAL_PRESSURE => o.motor.differential_pressure,
+        vr::MUD_MOTOR_TORQUE => o.motor.torque,
         _ => f64::NAN,
     }
 }

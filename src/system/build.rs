@@ -120,6 +120,7 @@ pub(crate) fn sections(sc: &Scenario) -> Vec<SectionSpec> {
             length: s.length,
             mass_per_length: s.mass_per_length,
             inertia_per_length: s.inertia_per_length,
+            motor: s.motor,
         })
         .collect()
 }

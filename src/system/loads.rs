@@ -76,9 +76,12 @@ impl Model {
             contact.add_loads::<DUAL>(&self.string, q, v, forces, jac);
         }
         self.add_bit_load(q, v, forces, tangent.as_mut());
+        self.add_motor_load(q, v, a, inertia, forces, tangent.as_mut());
     }
 
     /// The bit's load at (q, q̇), adding it as an external force and its Jacobian if asked.
+    /// Below a mud motor the bit turns with the housing and the rotor: its torque acts on both
+    /// angles, and its load depends on both.
     fn add_bit_load(
         &mut self,
         q: &[f64],
@@ -98,33 +101,96 @@ impl Model {
         let load = full.scaled(self.load_scale);
         d.state.load = load;
         let b = self.bit_node();
+        let both = [b + 3, self.string.motor().map_or(0, |(r, _)| r)];
+        let turns = &both[..1 + usize::from(self.string.motor().is_some())];
         // The rock pushes up the hole axis and resists the rotation: external −F_WOB T, −T_TOB.
         for i in 0..3 {
             forces[b + i] += load.wob * self.bit_axis[i];
         }
-        forces[b + 3] += load.tob;
+        for &k in turns {
+            forces[k] += load.tob;
+        }
         let Some(t) = tangent else { return };
         let ff = FIRST_FREE;
         let pattern = self.string.pattern();
-        for i in 0..3 {
-            if let Some(p) = pattern.position(b + i - ff, b + 3 - ff) {
-                t.values[p] += t.w * t.c_pos * load.dwob_dangle * self.bit_axis[i];
+        let mut add = |row: usize, col: usize, x: f64| {
+            if let Some(p) = pattern.position(row - ff, col - ff) {
+                t.values[p] += t.w * x;
             }
-        }
-        if let Some(p) = pattern.position(b + 3 - ff, b + 3 - ff) {
-            t.values[p] += t.w * (t.c_pos * load.dtob_dangle + t.c_vel * load.dtob_dspin);
+        };
+        let axis = self.bit_axis;
+        for &col in turns {
+            for i in 0..3 {
+                add(b + i, col, t.c_pos * load.dwob_dangle * axis[i]);
+            }
+            for &row in turns {
+                add(
+                    row,
+                    col,
+                    t.c_pos * load.dtob_dangle + t.c_vel * load.dtob_dspin,
+                );
+            }
         }
         // position = (r_bit − r_bit0)·T, so ∂position/∂r_bit = T.
-        let axis = self.bit_axis;
         for j in 0..3 {
             for i in 0..3 {
-                if let Some(p) = pattern.position(b + i - ff, b + j - ff) {
-                    t.values[p] += t.w * t.c_pos * load.dwob_dposition * axis[i] * axis[j];
-                }
+                add(
+                    b + i,
+                    b + j,
+                    t.c_pos * load.dwob_dposition * axis[i] * axis[j],
+                );
             }
-            if let Some(p) = pattern.position(b + 3 - ff, b + j - ff) {
-                t.values[p] += t.w * t.c_pos * load.dtob_dposition * axis[j];
+            for &row in turns {
+                add(row, b + j, t.c_pos * load.dtob_dposition * axis[j]);
             }
+        }
+    }
+
+    /// The mud motor's rotor (docs/physics.md, "The mud motor", [M1]–[M3]): its inertia, on the
+    /// housing's and its own angle alike since it turns with both, and the motor's torque T on
+    /// its own angle (the torque and its reaction on the housing do no work on the housing's
+    /// angle). Statics holds the rotor angle, which has no stiffness, where it is: its steady
+    /// state is a speed.
+    fn add_motor_load(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        inertia: &mut [f64],
+        forces: &mut [f64],
+        tangent: Option<&mut Tangent<'_>>,
+    ) {
+        let Some((r, motor)) = self.string.motor() else {
+            return;
+        };
+        let b = self.bit_node() + 3;
+        let j = motor.rotor_inertia;
+        let spin = j * (a[b] + a[r]);
+        inertia[b] += spin;
+        inertia[r] += spin;
+        let torque = motor.torque(self.flow_rate, v[r]);
+        forces[r] -= torque.torque;
+        let hold = self.rotor_hold();
+        forces[r] += hold * q[r];
+        let Some(t) = tangent else { return };
+        let ff = FIRST_FREE;
+        let pattern = self.string.pattern();
+        for (row, col) in [(b, b), (b, r), (r, b), (r, r)] {
+            if let Some(p) = pattern.position(row - ff, col - ff) {
+                t.values[p] += t.c_acc * j;
+            }
+        }
+        if let Some(p) = pattern.position(r - ff, r - ff) {
+            t.values[p] += t.w * (t.c_pos * hold - t.c_vel * torque.d_speed);
+        }
+    }
+
+    /// The stiffness (N·m/rad) with which statics holds a motor's rotor angle: the last
+    /// element's torsional stiffness, on the matrix's scale; 0 in the dynamics.
+    fn rotor_hold(&self) -> f64 {
+        match (self.steady_bit_load, self.string.elements.last()) {
+            (true, Some(el)) => el.props.gj / el.le,
+            _ => 0.0,
         }
     }
 
@@ -161,6 +227,10 @@ impl Model {
             let qe = s.gather(e, q);
             kin += el.kinetic_energy(&qe, &s.gather(e, v));
             strain += el.strain_energy(&qe);
+        }
+        if let Some((r, motor)) = s.motor() {
+            let spin = v[self.bit_node() + 3] + v[r];
+            kin += 0.5 * motor.rotor_inertia * spin * spin;
         }
         let potential = -self.weight.iter().zip(q).map(|(w, x)| w * x).sum::<f64>();
         (kin, strain, potential)
@@ -228,10 +298,11 @@ impl Dynamics for Model {
             c.record_maxima();
         }
         let state = self.bit_state(step.q, step.v);
-        let hook_load = self.hook_load(|i| step.inertia[i] + step.forces[i]);
+        let measured = self.measured(|i| step.inertia[i] + step.forces[i], step.v);
+        let target = (self.wob_setpoint, &self.setpoints);
         if let Some(d) = self.drilling.as_mut() {
             let released = (!self.top.autodriller).then_some(self.top.feed());
-            d.end_step(step.t, step.h, &state, hook_load, released);
+            d.end_step(step.t, step.h, &state, &measured, target, released);
             // The autodriller's new command is the feed if it is engaged; a block-velocity
             // feed changes only with the inputs.
             self.top.follow(d.state.autodriller.as_ref());

@@ -25,7 +25,7 @@ use crate::beam::{ElementMatrix, NODE_DOFS};
 use crate::bit::{BitLaw, BitState};
 use crate::contact::{ContactMemory, ContactParams, WallContact};
 use crate::drilling::{Drilling, DrillingState};
-use crate::feed::Autodriller;
+use crate::feed::{Autodriller, Measured, Setpoints};
 use crate::friction::Stick;
 use crate::imbalance::Imbalance;
 use crate::string::DrillString;
@@ -72,6 +72,10 @@ pub struct Inputs {
     pub block_velocity: f64,
     /// Whether the autodriller feeds (else the block velocity does).
     pub autodriller: bool,
+    /// The mud flow through the string (m³/s): what turns a mud motor.
+    pub flow_rate: f64,
+    /// The autodriller's mode and the setpoints of its modes other than WOB.
+    pub setpoints: Setpoints,
 }
 
 impl Default for Inputs {
@@ -83,8 +87,22 @@ impl Default for Inputs {
             wob_setpoint: c::WOB_SETPOINT.start,
             block_velocity: c::BLOCK_VELOCITY.start,
             autodriller: c::AUTODRILLER.start != 0.0,
+            flow_rate: c::FLOW_RATE.start,
+            setpoints: Setpoints::DEFAULT,
         }
     }
+}
+
+/// A mud motor's rotor speed (rad/s, relative to the housing), differential pressure (Pa) and
+/// torque (N·m) (docs/physics.md, "The mud motor").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorState {
+    /// Rotor speed relative to the housing (rad/s).
+    pub speed: f64,
+    /// Differential pressure across the motor (Pa).
+    pub differential_pressure: f64,
+    /// The motor's torque on the rotor (N·m).
+    pub torque: f64,
 }
 
 /// What a step changes in the model: the feed, the hole axis at the bit, the contact's memory
@@ -141,6 +159,10 @@ pub struct Model {
     imbalance: Option<Imbalance>,
     /// The WOB setpoint (N): the autodriller's, and the prescribed law's W0.
     wob_setpoint: f64,
+    /// The mud flow through the string (m³/s), through the motor if there is one.
+    flow_rate: f64,
+    /// The autodriller's mode and its other setpoints.
+    setpoints: Setpoints,
     /// Statics balances the revolution-averaged loads: the start's steady bit load, a constant
     /// force, and no imbalance (its rotating load averages to zero).
     steady_bit_load: bool,
@@ -179,6 +201,8 @@ impl Model {
             drilling: None,
             imbalance: None,
             wob_setpoint: 0.0,
+            flow_rate: 0.0,
+            setpoints: Setpoints::DEFAULT,
             steady_bit_load: false,
             origin: Origin::default(),
             path: path.clone(),
@@ -305,13 +329,18 @@ impl Model {
             .map_or(0.0, |e| e.props.outer_radius)
     }
 
-    /// What the bit law sees at (q, q̇).
+    /// What the bit law sees at (q, q̇): the bit turns with the string's last node and, below
+    /// a mud motor, with the rotor too.
     pub fn bit_state(&self, q: &[f64], v: &[f64]) -> BitState {
         let b = self.bit_node();
         let moved = Vec3::new(q[b], q[b + 1], q[b + 2]) - self.origin.positions[1];
+        let (rotor_angle, rotor_speed) = self
+            .string
+            .motor()
+            .map_or((0.0, 0.0), |(r, _)| (q[r], v[r]));
         BitState {
-            angle: q[b + 3] - self.origin.bit_angle,
-            spin: v[b + 3],
+            angle: q[b + 3] - self.origin.bit_angle + rotor_angle,
+            spin: v[b + 3] + rotor_speed,
             position: moved.dot(&self.bit_axis),
             wob_setpoint: self.wob_setpoint,
             stick: self
@@ -344,7 +373,43 @@ impl Model {
             wob_setpoint: self.wob_setpoint,
             block_velocity: self.top.block_velocity,
             autodriller: self.top.autodriller,
+            flow_rate: self.flow_rate,
+            setpoints: self.setpoints,
         }
+    }
+
+    /// Refuses inputs the model cannot follow: the differential-pressure mode without a motor.
+    pub fn check_inputs(&self, inputs: &Inputs) -> Result<(), Error> {
+        let pressure = inputs.setpoints.mode == crate::feed::Mode::DifferentialPressure;
+        if pressure && self.string.motor().is_none() {
+            return Err(Error::Scenario(
+                "autodriller_mode 4 (differential_pressure) holds a mud motor's pressure, and \
+                 the string has no motor (string[i].motor)"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// What the rig measures at the surface at a state whose top reactions (rows of I + F)
+    /// are `reaction`, its rotor at speed `rotor` (rad/s).
+    pub fn measured(&self, reaction: impl Fn(usize) -> f64, v: &[f64]) -> Measured {
+        Measured {
+            hook_load: self.hook_load(&reaction),
+            surface_torque: reaction(3),
+            differential_pressure: self.motor_state(v).map_or(0.0, |m| m.differential_pressure),
+        }
+    }
+
+    /// The mud motor's state at (q, q̇), if the string has one: its rotor's speed relative to
+    /// the housing, differential pressure and torque at the flow in effect.
+    pub fn motor_state(&self, v: &[f64]) -> Option<MotorState> {
+        let (r, motor) = self.string.motor()?;
+        Some(MotorState {
+            speed: v[r],
+            differential_pressure: motor.differential_pressure(self.flow_rate, v[r]),
+            torque: motor.torque(self.flow_rate, v[r]).torque,
+        })
     }
 
     /// Applies the operator's commands; the block velocity feeds the string unless the
@@ -354,6 +419,8 @@ impl Model {
         self.top.block_velocity = inputs.block_velocity;
         self.top.autodriller = inputs.autodriller;
         self.wob_setpoint = inputs.wob_setpoint;
+        self.flow_rate = inputs.flow_rate;
+        self.setpoints = inputs.setpoints;
         let autodriller = self
             .drilling
             .as_ref()

@@ -7,6 +7,7 @@ use super::Model;
 use crate::Error;
 use crate::beam::NODE_DOFS;
 use crate::config::StartKind;
+use crate::feed::Measured;
 use crate::solver::{self, Dynamics, Refresh};
 use crate::well::{EllipseSearch, Vec3};
 
@@ -101,13 +102,23 @@ impl Model {
         }
     }
 
-    /// Starts the autodriller from the hook load at the start and checkpoints the drilling
-    /// process: as if drilling had gone on forever at the steady state.
-    pub fn start_feed(&mut self, hook_load: f64) {
+    /// Starts the autodriller from the surface measurements at the start and checkpoints the
+    /// drilling process: as if drilling had gone on forever at the steady state. The torque's
+    /// sensitivity to the WOB is the steady TOB/WOB (the bit's radius without a WOB), the
+    /// pressure's to the torque 2π/(η_t V) by [M2].
+    pub fn start_feed(&mut self, at: &Measured) {
+        let per_torque = self.string.motor().map_or(0.0, |(_, m)| {
+            std::f64::consts::TAU / (m.torque_efficiency * m.displacement)
+        });
+        let radius = self.bit_radius();
         if let Some(d) = self.drilling.as_mut() {
             let steady = d.steady.unwrap_or_default();
+            let per_wob = match steady.tob / steady.wob {
+                r if r.is_finite() && r > 0.0 => r,
+                _ => radius,
+            };
             if let Some(a) = d.state.autodriller.as_mut() {
-                a.start(hook_load, steady.wob, steady.rop);
+                a.start(at, steady.wob, steady.rop, [per_wob, per_torque]);
             }
         }
         self.checkpoint();
@@ -118,15 +129,42 @@ impl Model {
         self.origin
     }
 
-    /// Steady drilling at the inputs (the autodriller's setpoint, or the block velocity): the
-    /// string is fed at its ROP and statics balances its load.
+    /// Steady drilling at the inputs (the autodriller's setpoint, or the block velocity; the
+    /// ROP mode's setpoint, the torque and pressure modes starting at the WOB setpoint): the
+    /// string is fed at its ROP and statics balances its load. Below a mud motor the bit turns
+    /// at the top-drive speed plus the rotor's, and the rotor at the speed at which the motor
+    /// carries the bit's torque ([M1]–[M2]): found by fixed-point iteration, which contracts as
+    /// the motor's speed drop is steeper than the torque's change with the speed.
     fn steady_drilling(&mut self) -> Result<(), Error> {
-        let (spin, w0, vb) = (self.top.speed, self.wob_setpoint, self.top.block_velocity);
-        let engaged = self.top.autodriller;
-        if let Some(d) = self.drilling.as_mut() {
-            let rop = d.steady_at(spin, w0, vb, engaged)?.rop;
-            self.top.set_feed(rop);
+        let (spin, w0, mut vb) = (self.top.speed, self.wob_setpoint, self.top.block_velocity);
+        let mut engaged = self.top.autodriller;
+        // The ROP mode starts fed at its setpoint; the torque and pressure modes at the WOB's.
+        if engaged && self.setpoints.mode == crate::feed::Mode::Rop {
+            (vb, engaged) = (self.setpoints.rop, false);
         }
+        let (flow, motor) = (self.flow_rate, self.string.motor().map(|(_, m)| m));
+        let Some(d) = self.drilling.as_mut() else {
+            return Ok(());
+        };
+        let rotor = |tob: f64| motor.map_or(0.0, |m| m.speed_at(flow, tob));
+        let mut speed = rotor(0.0);
+        let mut steady = d.steady_at(spin + speed, w0, vb, engaged)?;
+        for _ in 0..100 {
+            let next = rotor(steady.tob);
+            if next < 0.0 {
+                return Err(Error::Start(format!(
+                    "the mud motor stalls: the steady torque on bit {:.0} N·m is more than it \
+                     gives at flow_rate {flow} m³/s",
+                    steady.tob
+                )));
+            }
+            if (next - speed).abs() <= 1e-12 * (1.0 + next.abs()) {
+                break;
+            }
+            speed = next;
+            steady = d.steady_at(spin + speed, w0, vb, engaged)?;
+        }
+        self.top.set_feed(steady.rop);
         Ok(())
     }
 
@@ -188,7 +226,8 @@ impl Model {
     }
 
     /// The velocity field of steady drilling: every node spinning at the top-drive speed and
-    /// moving down its path tangent at the feed velocity.
+    /// moving down its path tangent at the feed velocity, a motor's rotor carrying the bit's
+    /// steady torque.
     fn steady_velocity(&self) -> Vec<f64> {
         let mut v = vec![0.0; self.dofs()];
         for (i, &md) in self.string.node_md.iter().enumerate() {
@@ -197,6 +236,14 @@ impl Model {
                 v[NODE_DOFS * i + k] = self.top.feed() * t[k];
             }
             v[NODE_DOFS * i + 3] = self.top.speed;
+        }
+        if let Some((r, motor)) = self.string.motor() {
+            let tob = self
+                .drilling
+                .as_ref()
+                .and_then(|d| d.steady)
+                .map_or(0.0, |s| s.tob);
+            v[r] = motor.speed_at(self.flow_rate, tob);
         }
         v
     }

@@ -25,6 +25,7 @@ pub fn tube(od: f64, id: f64, length: f64, mass: Option<f64>) -> SectionSpec {
         length,
         mass_per_length: mass,
         inertia_per_length: None,
+        motor: None,
     }
 }
 

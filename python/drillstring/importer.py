@@ -1,11 +1,12 @@
 """`drillstring import`: real wells into a scenario (docs/scenario.md, "Importing a well").
 
-Each file's kind is read from its content: WITSML 2.0 or 2.1 Trajectory, Tubular, BhaRun
-(refused: its Tubular is another file; give that) or WellboreGeometry, parsed with Energistics'
-bindings (energyml-witsml2-0/2-1, xsdata dataclasses); or an OSDC WellBoreArchitecture JSON.
-Every value is converted to SI with the unit its element names; an unknown unit, a station out
-of order or out of range, a component without OD, overlapping hole sections or a file of
-another kind is one line naming the element, and nothing is written. The scenario is then
+Each file's kind is read from its content: WITSML 2.0 or 2.1 Trajectory, Tubular, BhaRun (its
+Tubular, given beside it, found by uuid) or WellboreGeometry, parsed with Energistics' bindings
+(energyml-witsml2-0/2-1, xsdata dataclasses); or an OSDC WellBoreArchitecture, Trajectory or
+DrillString JSON (OSDC's published schemas, SI without unit names). Every WITSML value is
+converted to SI with the unit its element names; an unknown unit, a station out of order or out
+of range, a component without OD, overlapping hole sections, a BhaRun without its Tubular or a
+file of another kind is one line naming the element, and nothing is written. The scenario is then
 checked by the FMU itself (config_file on an instance), and a report lists each value assumed
 and each unit converted.
 """
@@ -31,15 +32,28 @@ UOMS = {
     "kg/m": "kg/m", "lbm/ft": "lb/ft", "g/cm": "g/cm", "kg/ft": "kg/ft",
 }  # fmt: skip
 # WITSML TubularComponentType -> what the scenario makes of it.
-PIPE, BHA, BIT = "pipe", "bha", "bit"
+PIPE, BHA, MOTOR, BIT = "pipe", "bha", "motor", "bit"
+NOTES = {PIPE: "pipe section", BHA: "BHA section", BIT: "the bit (last entry)",
+         MOTOR: "BHA section; a mud motor: its motor data (displacement, efficiencies, stall "
+                "pressure) is not imported yet"}  # fmt: skip
 TYPES = {
     "drill pipe": PIPE, "drill pipe compressive": PIPE, "drill pipe LH": PIPE,
     "heavy weight drill pipe": PIPE, "heavy weight drill pipe LH": PIPE,
     "drill collar": BHA, "drill collar short": BHA, "stabilizer": BHA, "jar": BHA,
     "accelerator": BHA, "logging while drilling tool": BHA, "MWD tool": BHA,
     "measurement while drilling tool": BHA, "shock sub": BHA, "crossover": BHA, "sub": BHA,
-    "non-magnetic drill collar": BHA, "non-magnetic stabilizer": BHA,
+    "non-magnetic drill collar": BHA, "non-magnetic stabilizer": BHA, "non-magnetic collar": BHA,
+    "stabilizer inline": BHA, "stabilizer near bit": BHA, "stabilizer string": BHA,
+    "rotary steering tool": BHA, "motor": MOTOR, "motor instrumented": MOTOR,
+    "motor steerable": MOTOR, "positive displacement motor": MOTOR, "turbine": MOTOR,
 }  # fmt: skip
+# OSDC DrillStringComponentTypes (serialised by name; by index without the string converter).
+# OSDC has no motor type: an Other named a motor is taken as one.
+OSDC_TYPES = {"DrillPipe": PIPE, "DrillCollar": BHA, "HeavyWeightDrillPipe": PIPE, "Jar": BHA,
+              "Mwd": BHA, "Stabilizer": BHA, "SteerableRotaryTool": BHA, "Bit": BIT, "Other": BHA}  # fmt: skip
+OSDC_KINDS = {"CasingSections": "WellBoreArchitecture", "OpenHoleSection": "WellBoreArchitecture",
+              "SurveyStationList": "Trajectory", "DrillStringSectionList": "DrillString"}  # fmt: skip
+OSDC_STEEL = 7800.0  # OSDC DrillStringComponentPart's default density
 DENSITY = 7850.0  # the scenario's default steel density, for a component without a weight
 
 
@@ -66,10 +80,12 @@ class Import:
         out = UREG.Quantity(value, UOMS[uom]).to(unit).magnitude
         if uom != unit and not (uom == "dega" and unit == "degree"):
             factor = UREG.Quantity(1.0, UOMS[uom]).to(unit).magnitude
-            line = f"{uom} -> {unit} (x {factor:.10g})"
-            if line not in self.conversions:
-                self.conversions.append(line)
+            self.convert(f"{uom} -> {unit} (x {factor:.10g})")
         return out
+
+    def convert(self, line):
+        if line not in self.conversions:
+            self.conversions.append(line)
 
 
 def kind_of(path):
@@ -83,16 +99,13 @@ def kind_of(path):
             data = json.loads(text)
         except ValueError as e:
             raise BadInput(f"{path}: not JSON: {e}") from None
-        if isinstance(data, dict) and ("CasingSections" in data or "OpenHoleSection" in data):
-            return "osdc", "WellBoreArchitecture", data
-        if isinstance(data, dict) and (
-            "SurveyStationList" in data or "DrillStringSectionList" in data
-        ):
-            raise BadInput(
-                f"{path}: OSDC Trajectory and DrillString JSON are not read yet; "
-                "give the WITSML 2.x Trajectory or Tubular"
-            )
-        raise BadInput(f"{path}: a JSON file that is not an OSDC WellBoreArchitecture")
+        for key, kind in OSDC_KINDS.items():
+            if isinstance(data, dict) and key in data:
+                return "osdc", kind, data
+        raise BadInput(
+            f"{path}: a JSON file that is not an OSDC WellBoreArchitecture, Trajectory or "
+            "DrillString"
+        )
     try:
         root = ET.fromstring(text)
     except ET.ParseError as e:
@@ -103,8 +116,8 @@ def kind_of(path):
         raise BadInput(f"{path}: {what} is not a WITSML 2.0/2.1 object")
     if local not in KINDS:
         raise BadInput(f"{path}: a WITSML {local}, not one of {', '.join(KINDS)}")
-    version = root.get("schemaVersion", "2.1")
-    return "witsml", "2.0" if version.startswith("2.0") else "2.1", local
+    version = "2.0" if root.get("schemaVersion", "2.1").startswith("2.0") else "2.1"
+    return "witsml", local, parse_witsml(path, version, local)
 
 
 def parse_witsml(path, version, kind):
@@ -132,24 +145,54 @@ def md_of(station):
 
 
 def trajectory(imp, path, traj):
-    stations = []
+    rows = []
     for i, st in enumerate(traj.trajectory_station):
         where = f"{path.name}: TrajectoryStation {st.uid or i}"
         if st.md is None or st.incl is None or st.azi is None:
             raise BadInput(f"{where}: needs Md, Incl and Azi")
-        md = imp.si(md_of(st), "m", where + " Md")
-        inc = imp.si(st.incl, "degree", where + " Incl")
-        azi = imp.si(st.azi, "degree", where + " Azi")
+        rows.append((where, imp.si(md_of(st), "m", where + " Md"),
+                     imp.si(st.incl, "degree", where + " Incl"),
+                     imp.si(st.azi, "degree", where + " Azi")))  # fmt: skip
+    set_survey(imp, path, rows, "Trajectory")
+
+
+def osdc_trajectory(imp, path, data):
+    """An OSDC Trajectory's SurveyStationList: MD in m, Inclination and Azimuth in rad (OSDC's
+    SI; the file names no unit)."""
+    rows = []
+    for i, st in enumerate(data.get("SurveyStationList") or []):
+        where = f"{path.name}: SurveyStationList[{i}]"
+        md, inc, azi = (number(st, k, where) for k in ("MD", "Inclination", "Azimuth"))
+        if not 0.0 <= azi <= 2.0 * math.pi + 1e-9:
+            raise BadInput(f"{where}: azimuth {azi:g} rad is outside 0-2π (OSDC angles are rad)")
+        rows.append((where, md, math.degrees(inc), math.degrees(azi)))
+    imp.convert("OSDC Trajectory: MD in m, angles rad -> degree (x 57.29577951), no unit named")
+    set_survey(imp, path, rows, "OSDC Trajectory")
+
+
+def number(obj, key, where):
+    """obj[key] as a finite float, or a one-line error naming `where` and the key."""
+    v = obj.get(key) if isinstance(obj, dict) else None
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise BadInput(
+            f"{where}: no {key}" if v is None else f"{where}: {key} {v!r} is not a number"
+        )
+    return float(v)
+
+
+def set_survey(imp, path, rows, kind):
+    """rows: (where, md m, inclination °, azimuth °), checked in order."""
+    stations = []
+    for where, md, inc, azi in rows:
         if not 0.0 <= inc <= 180.0:
             raise BadInput(f"{where}: inclination {inc:g}° is outside 0-180°")
         if stations and md <= stations[-1]["md"]:
             raise BadInput(
                 f"{where}: MD {md:g} m is not beyond the station before ({stations[-1]['md']:g} m)"
             )
-        azi = math.fmod(azi, 360.0)
-        stations.append({"md": md, "inc_deg": inc, "azi_deg": azi})
+        stations.append({"md": md, "inc_deg": inc, "azi_deg": math.fmod(azi, 360.0)})
     if not stations:
-        raise BadInput(f"{path.name}: the Trajectory has no stations")
+        raise BadInput(f"{path.name}: the {kind} has no stations")
     if stations[0]["md"] > 0.0:
         first = stations[0]
         stations.insert(0, {"md": 0.0, "inc_deg": first["inc_deg"], "azi_deg": first["azi_deg"]})
@@ -160,15 +203,17 @@ def trajectory(imp, path, traj):
         )
     elif stations[0]["md"] < 0.0:
         raise BadInput(f"{path.name}: the first station is above the rig floor (MD < 0)")
+    if imp.survey is not None:
+        raise BadInput(f"{path.name}: a second survey (give one)")
     imp.survey = stations
-    imp.sources.append(f"{path.name}: Trajectory, {len(traj.trajectory_station)} stations")
+    imp.sources.append(f"{path.name}: {kind}, {len(rows)} stations")
 
 
-def tubular(imp, path, tub):
+def tubular(imp, path, tub, via=""):
     comps = list(tub.tubular_component)
     if any(c.sequence is not None for c in comps):
         comps.sort(key=lambda c: c.sequence if c.sequence is not None else math.inf)
-    string = []
+    string, role = [], None
     for i, c in enumerate(comps):
         where = f"{path.name}: TubularComponent {c.uid or i}"
         kind = getattr(c.type_tubular_component, "value", c.type_tubular_component) or ""
@@ -179,46 +224,131 @@ def tubular(imp, path, tub):
         od = imp.si(c.od, "m", where + " Od")
         length = imp.si(c.len, "m", where + " Len")
         role = BIT if kind.startswith("bit") else TYPES.get(kind)
-        entry = {"name": f"{kind or 'component'} ({c.uid})" if c.uid else kind, "od": od}
         if c.id is not None:
-            entry["id"] = imp.si(c.id, "m", where + " Id")
-        elif role == BIT:
-            entry["id"] = 0.0
-            imp.assumed.append(f"{c.uid}: no Id; a bit is solid (id 0)")
+            d = imp.si(c.id, "m", where + " Id")
         else:
-            entry["id"] = 0.0
-            imp.assumed.append(f"{c.uid}: no Id; taken as solid (id 0)")
-        if entry["id"] >= od:
-            raise BadInput(f"{where}: Id {entry['id']:g} m is not less than Od {od:g} m")
-        entry["length"] = length
+            d = 0.0
+            what = "a bit is solid" if role == BIT else "taken as solid"
+            imp.assumed.append(f"{c.uid}: no Id; {what} (id 0)")
+        mpl = None
         if c.wt_per_len is not None:
-            entry["mass_per_length"] = imp.si(c.wt_per_len, "kg/m", where + " WtPerLen")
+            mpl = imp.si(c.wt_per_len, "kg/m", where + " WtPerLen")
         else:
             imp.assumed.append(
                 f"{c.uid}: no WtPerLen; mass from Od, Id and steel {DENSITY:g} kg/m³"
             )
-        note = {PIPE: "pipe section", BHA: "BHA section", BIT: "the bit (last entry)"}.get(role)
-        if note is None:
-            note = "a plain section (type not known to the model)"
+        notes = []
         for stab in c.stabilizer or []:
             if stab.od_blade_mx is not None:
                 blade = imp.si(stab.od_blade_mx, "m", where + " OdBladeMx")
-                note += (
-                    f"; blade OD {blade * 1000:.1f} mm not modelled (no blade contact): the "
-                    f"body OD {od * 1000:.1f} mm is used"
-                )
+                notes.append(unmodelled("blade", blade, od))
         if kind == "jar":
-            note += "; a rigid section (the jar's stroke is not modelled)"
-        imp.mapped.append(f"{c.uid or i} `{kind}` -> {note}")
-        string.append(entry)
+            notes.append("a rigid section (the jar's stroke is not modelled)")
+        name = f"{kind or 'component'} ({c.uid})" if c.uid else kind
+        string.append(section(imp, where, f"{c.uid or i} `{kind}`", role, notes,
+                              name=name, od=od, id=d, length=length, mass_per_length=mpl))  # fmt: skip
+    set_string(imp, path, string, role, f"Tubular{via}, {len(comps)} components")
+
+
+def osdc_drillstring(imp, path, data):
+    """An OSDC DrillString: each section's components Count times (one section of Count times
+    the length where the section holds one component), a component's length the sum of its
+    parts', its OD and ID those of its longest part (the body), its linear weight the parts'
+    mass over its length. OSDC lists the string bit first or top first; read from content."""
+    comps = []
+    for i, sec in enumerate(data.get("DrillStringSectionList") or []):
+        where = f"{path.name}: DrillStringSectionList[{i}]"
+        count = sec.get("Count")
+        if not isinstance(count, int) or isinstance(count, bool) or count < 1:
+            raise BadInput(f"{where}: Count {count!r} is not a whole number of 1 or more")
+        listed = sec.get("SectionComponentList") or []
+        for _ in range(1 if len(listed) == 1 else count):
+            for j, c in enumerate(listed):
+                comps.append(
+                    (f"{where}.SectionComponentList[{j}]", c, count if len(listed) == 1 else 1)
+                )
+    roles = [osdc_role(c, where) for where, c, _ in comps]
+    if roles and (roles[0] == BIT or (roles[-1] != BIT and roles[0] != PIPE)):
+        comps.reverse()
+        roles.reverse()
+        imp.assumed.append(f"{path.name}: listed bit first (its first component is not pipe); "
+                           "reversed to the scenario's order, top to bit")  # fmt: skip
+    imp.convert("OSDC DrillString: lengths and diameters in m, masses in kg, no unit named")
+    string = []
+    for (where, c, times), role in zip(comps, roles):
+        length = mass = 0.0
+        parts = c.get("PartList") or []
+        if not parts:
+            raise BadInput(f"{where}: no PartList")
+        for k, part in enumerate(parts):
+            pw = f"{where}.PartList[{k}]"
+            part_len, od = number(part, "TotalLength", pw), number(part, "OuterDiameter", pw)
+            d = number(part, "InnerDiameter", pw) if part.get("InnerDiameter") is not None else 0.0
+            if od <= 0.0 or part_len <= 0.0 or not 0.0 <= d < od:
+                raise BadInput(
+                    f"{pw}: needs TotalLength > 0 and 0 <= InnerDiameter < OuterDiameter"
+                )
+            m = part.get("Mass") or 0.0
+            if not m:
+                rho = part.get("AveragePartDensity") or part.get("MaterialDensity") or OSDC_STEEL
+                m = rho * math.pi / 4 * (od**2 - d**2) * part_len
+                imp.assumed.append(f"{pw}: no Mass; {rho:g} kg/m³ of its OD and ID")
+            length += part_len
+            mass += float(m)
+        body = max(parts, key=lambda p: p["TotalLength"])
+        od, d = body["OuterDiameter"], body.get("InnerDiameter") or 0.0
+        widest = max(parts, key=lambda p: p["OuterDiameter"])
+        notes = [f"x {times}"] if times > 1 else []
+        if widest["OuterDiameter"] > od:
+            notes.append(unmodelled(f"{widest.get('Name') or 'part'}", widest["OuterDiameter"], od))
+        label = f"{c.get('Name') or c.get('Type')}"
+        string.append(section(imp, where, f"{where.split(': ')[1]} `{label}`", role, notes,
+                              name=label, od=od, id=d, length=length * times,
+                              mass_per_length=mass / length))  # fmt: skip
+    set_string(
+        imp,
+        path,
+        string,
+        roles[-1] if roles else None,
+        f"OSDC DrillString, {len(comps)} components",
+    )
+
+
+def osdc_role(c, where):
+    kind = c.get("Type") if isinstance(c, dict) else None
+    if isinstance(kind, int) and not isinstance(kind, bool) and 0 <= kind < len(OSDC_TYPES):
+        kind = list(OSDC_TYPES)[kind]
+    if kind not in OSDC_TYPES:
+        raise BadInput(f"{where}: Type {kind!r} is not one of {', '.join(OSDC_TYPES)}")
+    if kind == "Other" and "motor" in f"{c.get('Name')} {c.get('Description')}".lower():
+        return MOTOR
+    return OSDC_TYPES[kind]
+
+
+def unmodelled(what, wide, od):
+    return (f"{what} OD {wide * 1000:.1f} mm not modelled (no blade or tool-joint contact): the "
+            f"body OD {od * 1000:.1f} mm is used")  # fmt: skip
+
+
+def section(imp, where, label, role, notes, **entry):
+    """One string entry (a missing mass_per_length left to the scenario's steel), and the
+    report's line of how it was mapped."""
+    if entry["id"] >= entry["od"]:
+        raise BadInput(f"{where}: ID {entry['id']:g} m is not less than OD {entry['od']:g} m")
+    note = NOTES.get(role, "a plain section (type not known to the model)")
+    imp.mapped.append(f"{label} -> " + "; ".join([note, *notes]))
+    return {k: v for k, v in entry.items() if v is not None}
+
+
+def set_string(imp, path, string, last_role, source):
     if not string:
-        raise BadInput(f"{path.name}: the Tubular has no components")
-    last = comps[-1]
-    kind = getattr(last.type_tubular_component, "value", last.type_tubular_component) or ""
-    if not kind.startswith("bit"):
-        imp.assumed.append(f"the last component ({last.uid}, {kind}) is taken as the bit")
+        raise BadInput(f"{path.name}: the drill string has no components")
+    if last_role != BIT:
+        imp.assumed.append(f"the last component ({string[-1]['name']}) is taken as the bit")
+    if imp.string is not None:
+        raise BadInput(f"{path.name}: a second drill string (give one)")
     imp.string = string
-    imp.sources.append(f"{path.name}: Tubular, {len(comps)} components")
+    imp.sources.append(f"{path.name}: {source}")
 
 
 def geometry(imp, path, geo):
@@ -330,26 +460,32 @@ def set_hole(imp, path, sections, kind):
     imp.sources.append(f"{path.name}: {kind}, {len(sections)} sections")
 
 
+READERS = {"Trajectory": trajectory, "Tubular": tubular, "WellboreGeometry": geometry,
+           "OSDC WellBoreArchitecture": osdc_architecture, "OSDC Trajectory": osdc_trajectory,
+           "OSDC DrillString": osdc_drillstring}  # fmt: skip
+
+
 def read(paths):
     imp = Import()
+    files = []
     for p in map(pathlib.Path, paths):
-        found = kind_of(p)
-        if found[0] == "osdc":
-            osdc_architecture(imp, p, found[2])
-            continue
-        _, version, kind = found
-        if kind == "BhaRun":
-            raise BadInput(
-                f"{p.name}: a BhaRun refers to its Tubular by reference; give the Tubular file"
-            )
-        obj = parse_witsml(p, version, kind)
-        slot = {"Trajectory": "survey", "Tubular": "string", "WellboreGeometry": "hole"}[kind]
-        if slot != "hole" and getattr(imp, slot) is not None:
-            raise BadInput(f"{p.name}: a second {kind} (give one)")
-        {"Trajectory": trajectory, "Tubular": tubular, "WellboreGeometry": geometry}[kind](
-            imp, p, obj
-        )
-    missing = [n for n, v in (("Trajectory", imp.survey), ("Tubular", imp.string),
+        fmt, kind, obj = kind_of(p)
+        files.append((p, f"OSDC {kind}" if fmt == "osdc" else kind, obj))
+    tubulars = {obj.uuid: (p, obj) for p, kind, obj in files if kind == "Tubular"}
+    used = set()
+    for p, kind, run in files:
+        if kind == "BhaRun":  # its Tubular, by the uuid it refers to
+            ref = run.tubular
+            if ref is None or ref.uuid not in tubulars:
+                what = f"its Tubular {ref.uuid} ({ref.title})" if ref else "no Tubular reference"
+                raise BadInput(f"{p.name}: BhaRun {run.uuid}: {what} is not among the files")
+            tp, tub = tubulars[ref.uuid]
+            used.add(ref.uuid)
+            tubular(imp, tp, tub, f" of BhaRun {run.uuid} ({p.name})")
+    for p, kind, obj in files:
+        if kind != "BhaRun" and not (kind == "Tubular" and obj.uuid in used):
+            READERS[kind](imp, p, obj)
+    missing = [n for n, v in (("Trajectory", imp.survey), ("Tubular or DrillString", imp.string),
                               ("WellboreGeometry or WellBoreArchitecture", imp.hole)) if v is None]  # fmt: skip
     if missing:
         raise BadInput(f"no {' and no '.join(missing)} among the files")

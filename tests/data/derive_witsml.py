@@ -133,19 +133,30 @@ TUBULAR = [  # uid, type, od in, id in, length ft, lbm/ft, blade od in
     ("dc2", "drill collar", 6.5, 2.8125, 30.0, 91.0, None),
     ("bit", "bit PDC fixed cutter", 8.5, None, 1.0, None, None),
 ]
+# The same hole drilled with a 6 3/4 in positive displacement motor (a BhaRun's string): the
+# collars shortened by the motor's 26 ft and a near-bit stabilizer on the motor.
+MOTOR_TUBULAR = TUBULAR[:3] + [
+    ("dc", "drill collar", 6.5, 2.8125, 244.0, 91.0, None),
+    ("stab", "stabilizer", 6.5, 2.8125, 6.0, 91.0, 8.375),
+    ("dc2", "drill collar", 6.5, 2.8125, 30.0, 91.0, None),
+    ("pdm", "motor", 6.75, 3.5, 26.0, 100.0, None),
+    TUBULAR[-1],
+]
+TUBULAR_UUID = "0b9e132c-ea0c-4b67-bacb-9dc6f025e244"
+MOTOR_UUID = "0b9e132c-ea0c-4b67-bacb-9dc6f025e245"
 
 
-def tubular():
+def tubular(path, uuid, title, rows):
     out = [
         HEAD.format(
             kind="Tubular",
-            uuid="0b9e132c-ea0c-4b67-bacb-9dc6f025e244",
-            title="8 1/2 in rotary drilling string (API nominal sizes)",
+            uuid=uuid,
+            title=title,
             about="constructed from API nominal sizes, not a real well's string",
         )
     ]
     out.append("  <TypeTubularAssy>drilling</TypeTubularAssy>\n")
-    for k, (uid, kind, od, d, length, w, blade) in enumerate(TUBULAR):
+    for k, (uid, kind, od, d, length, w, blade) in enumerate(rows):
         out.append(
             f'  <TubularComponent uid="{uid}">\n'
             f"    <TypeTubularComponent>{kind}</TypeTubularComponent>\n"
@@ -161,7 +172,31 @@ def tubular():
             + "  </TubularComponent>\n"
         )
     out.append("</Tubular>\n")
-    (OUT / "tubular_8in5.xml").write_text("".join(out))
+    (OUT / path).write_text("".join(out))
+
+
+def reference(element, uuid, kind, title):
+    return (
+        f"  <{element}><eml:Uuid>{uuid}</eml:Uuid><eml:QualifiedType>witsml21.{kind}"
+        f"</eml:QualifiedType><eml:Title>{title}</eml:Title></{element}>\n"
+    )
+
+
+def bharun():
+    """A BhaRun of U3 (a run with the motor string) referring to its Tubular by uuid."""
+    out = [
+        HEAD.format(
+            kind="BhaRun",
+            uuid="5d1f0a3e-2c47-4b8e-9f61-3a7c0e9b2d14",
+            title="U3 run 1: 8 1/2 in motor BHA",
+            about="constructed: a run of the motor string in tubular_motor_8in5.xml",
+        ),
+        "  <NumStringRun>1</NumStringRun>\n",
+        reference("Wellbore", "00000000-0000-0000-0000-000000000002", "Wellbore", "U3"),
+        reference("Tubular", MOTOR_UUID, "Tubular", "8 1/2 in motor drilling string"),
+        "</BhaRun>\n",
+    ]
+    (OUT / "bharun_motor.xml").write_text("".join(out))
 
 
 if __name__ == "__main__":
@@ -169,4 +204,11 @@ if __name__ == "__main__":
     trajectory("u3_trajectory.xml", "m", 1.0)
     trajectory("u3_trajectory_ft.xml", "ft", FT)
     wellbore_geometry()
-    tubular()
+    tubular(
+        "tubular_8in5.xml",
+        TUBULAR_UUID,
+        "8 1/2 in rotary drilling string (API nominal sizes)",
+        TUBULAR,
+    )
+    tubular("tubular_motor_8in5.xml", MOTOR_UUID, "8 1/2 in motor drilling string", MOTOR_TUBULAR)
+    bharun()

@@ -276,42 +276,37 @@ def osdc_drillstring(imp, path, data):
     imp.convert("OSDC DrillString: lengths and diameters in m, masses in kg, no unit named")
     string = []
     for (where, c, times), role in zip(comps, roles):
-        length = mass = 0.0
-        parts = c.get("PartList") or []
+        parts = [osdc_part(imp, f"{where}.PartList[{k}]", p)
+                 for k, p in enumerate(c.get("PartList") or [])]  # fmt: skip
         if not parts:
             raise BadInput(f"{where}: no PartList")
-        for k, part in enumerate(parts):
-            pw = f"{where}.PartList[{k}]"
-            part_len, od = number(part, "TotalLength", pw), number(part, "OuterDiameter", pw)
-            d = number(part, "InnerDiameter", pw) if part.get("InnerDiameter") is not None else 0.0
-            if od <= 0.0 or part_len <= 0.0 or not 0.0 <= d < od:
-                raise BadInput(
-                    f"{pw}: needs TotalLength > 0 and 0 <= InnerDiameter < OuterDiameter"
-                )
-            m = part.get("Mass") or 0.0
-            if not m:
-                rho = part.get("AveragePartDensity") or part.get("MaterialDensity") or OSDC_STEEL
-                m = rho * math.pi / 4 * (od**2 - d**2) * part_len
-                imp.assumed.append(f"{pw}: no Mass; {rho:g} kg/m³ of its OD and ID")
-            length += part_len
-            mass += float(m)
-        body = max(parts, key=lambda p: p["TotalLength"])
-        od, d = body["OuterDiameter"], body.get("InnerDiameter") or 0.0
-        widest = max(parts, key=lambda p: p["OuterDiameter"])
+        length, mass = sum(p[0] for p in parts), sum(p[3] for p in parts)
+        _, od, d, _, _ = max(parts, key=lambda p: p[0])  # the longest part: the body
+        _, wide, _, _, wide_name = max(parts, key=lambda p: p[1])
         notes = [f"x {times}"] if times > 1 else []
-        if widest["OuterDiameter"] > od:
-            notes.append(unmodelled(f"{widest.get('Name') or 'part'}", widest["OuterDiameter"], od))
+        if wide > od:
+            notes.append(unmodelled(wide_name, wide, od))
         label = f"{c.get('Name') or c.get('Type')}"
         string.append(section(imp, where, f"{where.split(': ')[1]} `{label}`", role, notes,
                               name=label, od=od, id=d, length=length * times,
                               mass_per_length=mass / length))  # fmt: skip
-    set_string(
-        imp,
-        path,
-        string,
-        roles[-1] if roles else None,
-        f"OSDC DrillString, {len(comps)} components",
-    )
+    last = roles[-1] if roles else None
+    set_string(imp, path, string, last, f"OSDC DrillString, {len(comps)} components")
+
+
+def osdc_part(imp, where, part):
+    """(length, OD, ID, mass, name) of a DrillStringComponentPart; a missing Mass made as OSDC's
+    getter makes it: its density (7800 kg/m³ by default) of its OD and ID."""
+    length, od = number(part, "TotalLength", where), number(part, "OuterDiameter", where)
+    d = number(part, "InnerDiameter", where) if part.get("InnerDiameter") is not None else 0.0
+    if od <= 0.0 or length <= 0.0 or not 0.0 <= d < od:
+        raise BadInput(f"{where}: needs TotalLength > 0 and 0 <= InnerDiameter < OuterDiameter")
+    name = part.get("Name") or "part"
+    if part.get("Mass"):
+        return length, od, d, number(part, "Mass", where), name
+    rho = part.get("AveragePartDensity") or part.get("MaterialDensity") or OSDC_STEEL
+    imp.assumed.append(f"{where}: no Mass; {rho:g} kg/m³ of its OD and ID")
+    return length, od, d, rho * math.pi / 4 * (od**2 - d**2) * length, name
 
 
 def osdc_role(c, where):

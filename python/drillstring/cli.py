@@ -194,10 +194,11 @@ COMMANDS = {
               [("--broomstick", dict(action="store_true", help="also the broomstick chart")),
                table_format("csv")]),
     "import": ("importer", "real wells into a scenario: WITSML 2.x, OSDC JSON",
-               "Real wells into a scenario: WITSML 2.0/2.1 Trajectory, Tubular and "
-               "WellboreGeometry files, an OSDC WellBoreArchitecture JSON, each's kind read from "
-               "its content; --out the scenario (checked by the FMU) and beside it "
-               "OUT.report.md, every value assumed and every unit converted "
+               "Real wells into a scenario: WITSML 2.0/2.1 Trajectory, Tubular (or a BhaRun "
+               "and its Tubular) and WellboreGeometry files, OSDC Trajectory, DrillString and "
+               "WellBoreArchitecture JSON, each's kind read from its content; --out the "
+               "scenario (checked by the FMU) and beside it OUT.report.md, every value assumed "
+               "and every unit converted "
                "(docs/scenario.md).", None, "scenario.json",
                [("files", dict(nargs="+", metavar="FILE", help="the well's files (any order)")),
                 ("--bit-depth", dict(type=option("m", minimum=0.0), help="MD of the bit (default: the string's length)"))]),

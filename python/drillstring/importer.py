@@ -471,9 +471,13 @@ def read(paths):
     for p, kind, run in files:
         if kind == "BhaRun":  # its Tubular, by the uuid it refers to
             ref = run.tubular
-            if ref is None or ref.uuid not in tubulars:
-                what = f"its Tubular {ref.uuid} ({ref.title})" if ref else "no Tubular reference"
-                raise BadInput(f"{p.name}: BhaRun {run.uuid}: {what} is not among the files")
+            if ref is None:
+                raise BadInput(f"{p.name}: BhaRun {run.uuid}: it refers to no Tubular")
+            if ref.uuid not in tubulars:
+                raise BadInput(
+                    f"{p.name}: BhaRun {run.uuid}: its Tubular {ref.uuid} ({ref.title}) is not "
+                    "among the files"
+                )
             tp, tub = tubulars[ref.uuid]
             used.add(ref.uuid)
             tubular(imp, tp, tub, f" of BhaRun {run.uuid} ({p.name})")

@@ -1,14 +1,16 @@
-//! Builds the release libraries and writes both FMUs of the workspace:
+//! Builds the release libraries and writes the FMUs of the workspace:
 //!
 //! - Drillstring.fmu: modelDescription/modelDescription.xml, binaries/linux64/Drillstring.so,
 //!   resources/ (the scenarios) and documentation/index.html;
 //! - TopDrive.fmu: topdrive/modelDescription.xml, binaries/linux64/TopDrive.so and
-//!   documentation/index.html.
+//!   documentation/index.html;
+//! - Hydraulics.fmu: hydraulics/modelDescription.xml, binaries/linux64/Hydraulics.so,
+//!   resources/ (the same scenarios: its geometry is the string's) and documentation/index.html.
 //!
 //! Each documentation page is the FMU's prose (documentation.html next to its
 //! modelDescription.xml) and its variable table, generated from the XML. Then the rig, from the
-//! one description in rig.rs, checked against both model descriptions before anything is written:
-//! rig/SystemStructure.ssd, rig/rig.ssp (that SSD with both FMUs in its resources/),
+//! one description in rig.rs, checked against its FMUs' model descriptions before anything is
+//! written: rig/SystemStructure.ssd, rig/rig.ssp (that SSD with its FMUs in its resources/),
 //! rig/OspSystemStructure.xml and next to it the OSP-IS model descriptions
 //! (`rig/<Model>_OspModelDescription.xml`, hand-written in the workspace's rig/).
 //!
@@ -31,7 +33,7 @@ struct Fmu {
     resources: Option<&'static str>,
 }
 
-const FMUS: [Fmu; 2] = [
+const FMUS: [Fmu; 3] = [
     Fmu {
         package: "drillstring",
         identifier: "Drillstring",
@@ -43,6 +45,12 @@ const FMUS: [Fmu; 2] = [
         identifier: "TopDrive",
         description_dir: "topdrive",
         resources: None,
+    },
+    Fmu {
+        package: "hydraulics",
+        identifier: "Hydraulics",
+        description_dir: "hydraulics",
+        resources: Some("resources"),
     },
 ];
 
@@ -79,7 +87,7 @@ fn run() -> Result<(), String> {
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
     let mut mds = BTreeMap::new();
     let mut omds = BTreeMap::new();
-    for f in &FMUS {
+    for f in FMUS.iter().filter(|f| in_rig(f)) {
         let xml = read(&root.join(f.description_dir).join("modelDescription.xml"))?;
         mds.insert(f.identifier.to_string(), fmi2_codegen::parse(&xml)?);
         let omd = format!("rig/{}_OspModelDescription.xml", f.identifier);
@@ -94,8 +102,10 @@ fn run() -> Result<(), String> {
         let files = contents(f, &root, &target)?;
         write_zip(&out, &files)?;
         println!("wrote {} ({} files)", out.display(), files.len());
-        let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-        rig.push((format!("resources/{}.fmu", f.identifier), fmu));
+        if in_rig(f) {
+            let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            rig.push((format!("resources/{}.fmu", f.identifier), fmu));
+        }
     }
     let dir = out_dir.join("rig");
     std::fs::create_dir_all(&dir).map_err(|e| format!("rig/: {e}"))?;
@@ -116,6 +126,12 @@ fn run() -> Result<(), String> {
     }
     println!("wrote {}: rig.ssp, its SSD, the OSP files", dir.display());
     Ok(())
+}
+
+/// Whether the rig (rig.rs's components) holds the FMU: Hydraulics.fmu is built on its own until
+/// the rig with mud.
+fn in_rig(f: &Fmu) -> bool {
+    rig::COMPONENTS.contains(&f.identifier)
 }
 
 /// The files of one FMU: (path in the archive, bytes).

@@ -24,7 +24,7 @@ enum Value {
 const OPERATING_POINT: &str = "30rpm";
 
 /// The components, in the files' order; each is the FMU of the same identifier.
-const COMPONENTS: [&str; 2] = ["TopDrive", "Drillstring"];
+pub const COMPONENTS: [&str; 2] = ["TopDrive", "Drillstring"];
 
 /// The operating point, (component, variable, value): the stiff PI at 30 rpm, the string started
 /// at that speed, and the drive's torque started at the string's steady surface torque there

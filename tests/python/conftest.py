@@ -12,6 +12,7 @@ from drillstring import fmu as helper
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "Drillstring.fmu"
 TOPDRIVE = ROOT / "TopDrive.fmu"
+HYDRAULICS = ROOT / "Hydraulics.fmu"
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 SHORT = DATA / "short_string.json"
 # The console script of the package, in the venv that runs the tests.
@@ -28,6 +29,12 @@ def fmu_path():
 def topdrive_path():
     assert TOPDRIVE.exists(), "build it first: cargo run --release -p fmu"
     return str(TOPDRIVE)
+
+
+@pytest.fixture(scope="session")
+def hydraulics_path():
+    assert HYDRAULICS.exists(), "build it first: cargo run --release -p fmu"
+    return str(HYDRAULICS)
 
 
 @pytest.fixture(scope="session")

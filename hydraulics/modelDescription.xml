@@ -87,16 +87,19 @@
     <!-- 20 --><ScalarVariable name="solid_section_bore" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="the bore taken for a string section above the bit that the scenario gives as solid (id 0; the beam model's jar, stabilizers, shock sub): 0 refuses such a section by name (default: the paper's drill collars' 71.44 mm bore)">
       <Real unit="m" min="0" max="1" start="0.07144"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of the drillstring's scenario JSON file, the source of the volumes, lengths and depths (relative paths: the working directory, then the FMU resources); empty = the default scenario">
+    <!-- 21 --><ScalarVariable name="full_gauge_clearance" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="a string entry at most 3 m long whose OD is within this of the hole's (minor) diameter is full-gauge, a stabilizer: the mud passes between its blades, and its annulus is taken around the OD of the nearest entry above that is not full-gauge (its body); 0: every entry as given (default: 1/4 in, above a stabilizer's under-gauge, below a collar's clearance in its hole)">
+      <Real unit="m" min="0" max="0.1" start="0.00635"/>
+    </ScalarVariable>
+    <!-- 22 --><ScalarVariable name="config_file" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="path of the drillstring's scenario JSON file, the source of the volumes, lengths and depths (relative paths: the working directory, then the FMU resources); empty = the default scenario">
       <String start=""/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="string_volume" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="V_d: the volume of the string's bore, from config_file">
+    <!-- 23 --><ScalarVariable name="string_volume" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="V_d: the volume of the string's bore, from config_file">
       <Real unit="m3"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="annulus_volume" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="V_a: the volume between hole and string below the rig floor, from config_file">
+    <!-- 24 --><ScalarVariable name="annulus_volume" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="V_a: the volume between hole and string below the rig floor, from config_file">
       <Real unit="m3"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="bit_tvd" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="the bit's true vertical depth below the rig floor, from config_file's survey at bit_depth">
+    <!-- 25 --><ScalarVariable name="bit_tvd" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="the bit's true vertical depth below the rig floor, from config_file's survey at bit_depth">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -118,9 +121,9 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
-      <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
+      <Unknown index="25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

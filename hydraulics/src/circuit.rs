@@ -9,7 +9,7 @@
 //! integrated with backward Euler in substeps of at most [`MAX_SUBSTEP`], each solved exactly
 //! for p_p and p_c given q and by a safeguarded Newton iteration for q.
 
-use crate::geometry::{Conduit, Geometry};
+use crate::geometry::{Assumptions, Conduit, Geometry};
 use drillstring::system::GRAVITY;
 
 /// The longest internal step (s).
@@ -46,6 +46,18 @@ pub struct Parameters {
     pub choke_constant: f64,
     /// The bore taken for a solid section above the bit (m; 0: refuse one).
     pub solid_section_bore: f64,
+    /// The diametral clearance below which a short entry is full-gauge (m).
+    pub full_gauge_clearance: f64,
+}
+
+impl Parameters {
+    /// What the geometry takes of them.
+    pub fn assumptions(&self) -> Assumptions {
+        Assumptions {
+            solid_section_bore: self.solid_section_bore,
+            full_gauge_clearance: self.full_gauge_clearance,
+        }
+    }
 }
 
 /// The inputs, held over a communication step.

@@ -6,6 +6,11 @@
 //! The last string entry is the bit. For the mud it is a point: the flow leaves the string
 //! through its nozzles (the nozzle drop, [`crate::circuit`]) and returns past it through its
 //! junk slots, so its length is in neither path.
+//!
+//! A full-gauge entry (a stabilizer: the hole's diameter less its OD below
+//! [`Assumptions::full_gauge_clearance`], at most [`FULL_GAUGE_TOOL_LENGTH`] long) is a cylinder of its blades' OD for the string's wall
+//! contact; the mud passes between its blades. Its annulus is taken around the OD of the
+//! nearest entry above that is not full-gauge (its body, as the collar it sits between).
 
 use drillstring::config::{HoleEntry, Scenario};
 use drillstring::well::{Station, WellPath};
@@ -46,6 +51,21 @@ pub struct Geometry {
     /// The hole's cross-section at the bit (m²): the area the bit drills.
     pub bit_hole_area: f64,
 }
+
+/// What the scenario does not say about the mud's way (the FMU's parameters of the same
+/// names).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Assumptions {
+    /// The bore taken for a solid entry above the bit (m; 0: such an entry is an error).
+    pub solid_section_bore: f64,
+    /// The diametral clearance below which a short entry is full-gauge (m; 0: only one wider
+    /// than the hole).
+    pub full_gauge_clearance: f64,
+}
+
+/// The longest a full-gauge entry is (m): stabilizers, reamers and near-bit tools are 1 to
+/// 3 m long; a longer entry at the hole's size is pipe that leaves no annulus.
+pub const FULL_GAUGE_TOOL_LENGTH: f64 = 3.0;
 
 /// A circle's area from its diameter.
 fn disc(diameter: f64) -> f64 {
@@ -152,31 +172,65 @@ fn string_bore(sc: &Scenario, solid_bore: f64) -> Result<Vec<Conduit>, String> {
         .collect()
 }
 
-/// The annulus around the string below the rig floor (md ≥ 0; the string above it stands in
-/// the derrick), one conduit per string entry and hole section it passes, the bit excluded.
-fn annulus(sc: &Scenario) -> Result<Vec<Conduit>, String> {
-    let holes = hole_pieces(sc);
-    let mut out = Vec::new();
+/// The hole pieces around md `top`–`bottom`.
+fn around<'a>(
+    holes: &'a [HolePiece],
+    top: f64,
+    bottom: f64,
+) -> impl Iterator<Item = &'a HolePiece> {
+    holes
+        .iter()
+        .filter(move |h| h.bottom > top.max(0.0) && h.top < bottom)
+}
+
+/// The OD the annulus is taken around for each string entry above the bit: its own, or a
+/// full-gauge entry's body (the nearest entry above that is not full-gauge).
+fn body_ods(sc: &Scenario, holes: &[HolePiece], clearance: f64) -> Result<Vec<f64>, String> {
     let mut top = sc.bit_depth - sc.string_length();
+    let mut body: Option<f64> = None;
+    let mut out = Vec::with_capacity(sc.string.len());
     for (i, s) in sc.string[..sc.string.len() - 1].iter().enumerate() {
         let bottom = top + s.length;
+        let tight = around(holes, top, bottom).any(|h| h.minor - s.od < clearance);
+        let full_gauge = tight && s.length <= FULL_GAUGE_TOOL_LENGTH;
+        if !full_gauge {
+            body = Some(s.od);
+        }
+        out.push(body.ok_or_else(|| {
+            format!(
+                "config_file: string[{i}] ({}, od {} m) is full-gauge (within \
+                 full_gauge_clearance {clearance} m of the hole): the annulus volume around it \
+                 is zero, and no entry above gives a body to take instead",
+                s.name, s.od
+            )
+        })?);
+        top = bottom;
+    }
+    Ok(out)
+}
+
+/// The annulus around the string below the rig floor (md ≥ 0; the string above it stands in
+/// the derrick), one conduit per string entry and hole section it passes, the bit excluded.
+fn annulus(sc: &Scenario, clearance: f64) -> Result<Vec<Conduit>, String> {
+    let holes = hole_pieces(sc);
+    let ods = body_ods(sc, &holes, clearance)?;
+    let mut out = Vec::new();
+    let mut top = sc.bit_depth - sc.string_length();
+    for (i, (s, &od)) in sc.string.iter().zip(&ods).enumerate() {
+        let bottom = top + s.length;
         let mut covered = top.max(0.0);
-        for h in &holes {
-            if h.bottom <= covered || h.top >= bottom {
-                continue;
-            }
+        for h in around(&holes, top, bottom) {
             if h.top > covered + 1e-9 {
                 break;
             }
             let length = h.bottom.min(bottom) - covered;
-            let area = h.area() - disc(s.od);
+            let area = h.area() - disc(od);
             if area <= 0.0 {
                 return Err(format!(
-                    "config_file: the annulus volume around string[{i}] ({}, od {} m) in {} \
+                    "config_file: the annulus volume around string[{i}] ({}, od {od} m) in {} \
                      (diameters {} × {} m) at md {covered}–{} is zero: the hole leaves the \
                      mud no way back",
                     s.name,
-                    s.od,
                     h.label,
                     h.major,
                     h.minor,
@@ -186,7 +240,7 @@ fn annulus(sc: &Scenario) -> Result<Vec<Conduit>, String> {
             out.push(Conduit {
                 length,
                 area,
-                hydraulic_diameter: h.equivalent_diameter() - s.od,
+                hydraulic_diameter: h.equivalent_diameter() - od,
             });
             covered += length;
         }
@@ -214,11 +268,10 @@ fn tvd(sc: &Scenario, md: f64) -> Result<f64, String> {
 }
 
 impl Geometry {
-    /// The circuit's geometry from a validated scenario; `solid_bore` is the bore taken for a
-    /// solid section above the bit (0: such a section is an error).
-    pub fn from_scenario(sc: &Scenario, solid_bore: f64) -> Result<Geometry, String> {
-        let string = string_bore(sc, solid_bore)?;
-        let annulus = annulus(sc)?;
+    /// The circuit's geometry from a validated scenario, with what it does not say.
+    pub fn from_scenario(sc: &Scenario, a: &Assumptions) -> Result<Geometry, String> {
+        let string = string_bore(sc, a.solid_section_bore)?;
+        let annulus = annulus(sc, a.full_gauge_clearance)?;
         let bit_tvd = tvd(sc, sc.bit_depth)?;
         if bit_tvd <= 0.0 {
             return Err(format!(

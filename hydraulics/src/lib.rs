@@ -41,6 +41,7 @@ pub fn default_parameters() -> Parameters {
         bit_nozzle_area: start(vr::BIT_NOZZLE_AREA),
         choke_constant: start(vr::CHOKE_CONSTANT),
         solid_section_bore: start(vr::SOLID_SECTION_BORE),
+        full_gauge_clearance: start(vr::FULL_GAUGE_CLEARANCE),
     }
 }
 
@@ -114,7 +115,7 @@ impl HydraulicsModel {
             Some(run) => run,
             None => {
                 let geometry =
-                    Geometry::from_scenario(self.scenario(), self.parameters.solid_section_bore)?;
+                    Geometry::from_scenario(self.scenario(), &self.parameters.assumptions())?;
                 let circuit = Circuit::new(&geometry, &self.parameters);
                 let state = circuit.steady(&self.inputs);
                 Run {
@@ -139,6 +140,7 @@ impl HydraulicsModel {
             vr::BIT_NOZZLE_AREA => &mut p.bit_nozzle_area,
             vr::CHOKE_CONSTANT => &mut p.choke_constant,
             vr::SOLID_SECTION_BORE => &mut p.solid_section_bore,
+            vr::FULL_GAUGE_CLEARANCE => &mut p.full_gauge_clearance,
             _ => return None,
         })
     }
@@ -235,7 +237,7 @@ impl fmi2::Model for HydraulicsModel {
         // cannot pass is reported at this call; the scenario in effect stays otherwise.
         let file = self.read_config(text)?;
         let sc = file.as_ref().unwrap_or(&self.base);
-        Geometry::from_scenario(sc, self.parameters.solid_section_bore)?;
+        Geometry::from_scenario(sc, &self.parameters.assumptions())?;
         self.file = file;
         self.config_file = text.to_string();
         self.run = None;
@@ -300,7 +302,7 @@ impl fmi2::Model for HydraulicsModel {
                         s.config_file
                     )));
                 }
-                let geometry = Geometry::from_scenario(sc, s.parameters.solid_section_bore)?;
+                let geometry = Geometry::from_scenario(sc, &s.parameters.assumptions())?;
                 let circuit = Circuit::new(&geometry, &s.parameters);
                 Some(Run {
                     geometry,

@@ -181,6 +181,32 @@ fn geometry_is_the_scenarios() {
 }
 
 #[test]
+fn a_full_gauge_stabilizer_is_taken_as_its_body() {
+    // resources/j_well.json: 5 in drill pipe (127 mm) in the 224.4 mm casing to 500 m and in the
+    // 215.9 mm open hole to 600 m, then 152 m of 203.2 mm collars and two 1.5 m stabilizers of
+    // 212.7 mm (3.2 mm under the hole: full-gauge, so taken as the 203.2 mm collar body).
+    let ring = |outer: f64, inner: f64| PI / 4.0 * (outer * outer - inner * inner);
+    let pipe = 500.0 * ring(0.2244, 0.127) + 100.0 * ring(0.2159, 0.127);
+    let bodies = pipe + 152.0 * ring(0.2159, 0.2032);
+    let blades = pipe + 149.0 * ring(0.2159, 0.2032) + 3.0 * ring(0.2159, 0.2127);
+    let mut inst = started(&resources("j_well.json"), &[]);
+    close(
+        "j_well annulus, stabilizers as bodies (m³)",
+        get(&mut inst, vr::ANNULUS_VOLUME),
+        bodies,
+        1e-12,
+    );
+    let as_given = [(vr::FULL_GAUGE_CLEARANCE, 0.0)];
+    let mut inst = started(&resources("j_well.json"), &as_given);
+    close(
+        "j_well annulus, stabilizers as given (m³)",
+        get(&mut inst, vr::ANNULUS_VOLUME),
+        blades,
+        1e-12,
+    );
+}
+
+#[test]
 fn static_bottomhole_pressure_is_rho_g_tvd() {
     // resources/j_well.json: vertical to 200 m, a build from 0 to 45° over 200–500 m (an arc
     // of radius 300 m / (π/4)), held at 45° to the bit at 752.3 m: by minimum curvature,

@@ -2,14 +2,5 @@
 //! workspace's `fmi2-codegen`), so that the code and the XML cannot drift apart.
 
 fn main() {
-    let path = "modelDescription.xml";
-    println!("cargo:rerun-if-changed={path}");
-    let text = std::fs::read_to_string(path).expect("read modelDescription.xml");
-    let description = fmi2_codegen::parse(&text).expect("parse modelDescription.xml");
-    let dir = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
-    std::fs::write(
-        dir.join("model_description.rs"),
-        fmi2_codegen::table(&description),
-    )
-    .expect("write the generated table");
+    fmi2_codegen::write_table("modelDescription.xml");
 }

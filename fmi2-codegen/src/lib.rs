@@ -1,7 +1,7 @@
 //! Reads a `modelDescription.xml` at build time and writes its variable table as Rust source,
 //! so that an FMU crate's code and its XML cannot drift apart. Each FMU crate's `build.rs`
-//! calls [`parse`] and [`table`] and `include!`s the result; the table's types are those of
-//! the `fmi2` layer crate (`fmi2::Variable`).
+//! calls [`parse`] and [`table`] (or [`write_table`], both at once) and `include!`s the result;
+//! the table's types are those of the `fmi2` layer crate (`fmi2::Variable`).
 
 use std::fmt::Write as _;
 
@@ -166,6 +166,18 @@ pub fn table(d: &Description) -> String {
     out.push_str(&consts);
     writeln!(out, "}}").unwrap();
     out
+}
+
+/// A build script's whole work for an FMU crate: reads the model description at `path`, has
+/// cargo rerun the script when it changes, and writes its [`table`] to
+/// `$OUT_DIR/model_description.rs`. Panics (failing the build) if any of it fails.
+pub fn write_table(path: &str) {
+    println!("cargo:rerun-if-changed={path}");
+    let text = std::fs::read_to_string(path).expect("read modelDescription.xml");
+    let description = parse(&text).expect("parse modelDescription.xml");
+    let dir = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR, set by cargo"));
+    std::fs::write(dir.join("model_description.rs"), table(&description))
+        .expect("write the generated table");
 }
 
 /// `calculatedParameter` → `CalculatedParameter`.

@@ -69,6 +69,11 @@ fn close(what: &str, got: f64, want: f64, rel: f64) {
     assert!(err <= rel, "{what}: {got} vs {want}");
 }
 
+/// Reads output or parameter `r` and compares it with `want` (see [`close`]).
+fn reads(inst: &mut Instance<HydraulicsModel>, r: u32, what: &str, want: f64, rel: f64) {
+    close(what, get(inst, r), want, rel);
+}
+
 // ---- tests/data/vertical.json by hand ----------------------------------------------------
 
 /// A stretch of the circuit: length, outer diameter (the bore's, or the hole's) and inner
@@ -160,24 +165,21 @@ fn choke_back_pressure(q: f64, k: f64) -> f64 {
 fn geometry_is_the_scenarios() {
     let mut inst = started(&data("vertical.json"), &[]);
     let volume = |s: &[Stretch]| s.iter().map(|s| s.length * s.area()).sum::<f64>();
-    close(
+    reads(
+        &mut inst,
+        vr::STRING_VOLUME,
         "string volume (m³)",
-        get(&mut inst, vr::STRING_VOLUME),
         volume(&BORE),
         1e-12,
     );
-    close(
+    reads(
+        &mut inst,
+        vr::ANNULUS_VOLUME,
         "annulus volume (m³)",
-        get(&mut inst, vr::ANNULUS_VOLUME),
         volume(&ANNULUS),
         1e-12,
     );
-    close(
-        "bit TVD (m)",
-        get(&mut inst, vr::BIT_TVD),
-        VERTICAL_TVD,
-        1e-12,
-    );
+    reads(&mut inst, vr::BIT_TVD, "bit TVD (m)", VERTICAL_TVD, 1e-12);
 }
 
 #[test]
@@ -190,17 +192,19 @@ fn a_full_gauge_stabilizer_is_taken_as_its_body() {
     let bodies = pipe + 152.0 * ring(0.2159, 0.2032);
     let blades = pipe + 149.0 * ring(0.2159, 0.2032) + 3.0 * ring(0.2159, 0.2127);
     let mut inst = started(&resources("j_well.json"), &[]);
-    close(
+    reads(
+        &mut inst,
+        vr::ANNULUS_VOLUME,
         "j_well annulus, stabilizers as bodies (m³)",
-        get(&mut inst, vr::ANNULUS_VOLUME),
         bodies,
         1e-12,
     );
     let as_given = [(vr::FULL_GAUGE_CLEARANCE, 0.0)];
     let mut inst = started(&resources("j_well.json"), &as_given);
-    close(
+    reads(
+        &mut inst,
+        vr::ANNULUS_VOLUME,
         "j_well annulus, stabilizers as given (m³)",
-        get(&mut inst, vr::ANNULUS_VOLUME),
         blades,
         1e-12,
     );
@@ -215,19 +219,21 @@ fn static_bottomhole_pressure_is_rho_g_tvd() {
     let tvd = 200.0 + radius * (PI / 4.0).sin() + 252.3 * (PI / 4.0).cos();
     let rho = 1350.0;
     let mut inst = started(&resources("j_well.json"), &[(vr::MUD_DENSITY, rho)]);
-    close("j_well bit TVD (m)", get(&mut inst, vr::BIT_TVD), tvd, 1e-9);
+    reads(&mut inst, vr::BIT_TVD, "j_well bit TVD (m)", tvd, 1e-9);
     let want = rho * G * tvd;
-    close(
+    reads(
+        &mut inst,
+        vr::BOTTOMHOLE_PRESSURE,
         "static bottom-hole pressure (Pa)",
-        get(&mut inst, vr::BOTTOMHOLE_PRESSURE),
         want,
         1e-9,
     );
     // It stays there: nothing flows.
     assert_eq!(inst.do_step(0.0, 10.0), Status::Ok);
-    close(
+    reads(
+        &mut inst,
+        vr::BOTTOMHOLE_PRESSURE,
         "after 10 s (Pa)",
-        get(&mut inst, vr::BOTTOMHOLE_PRESSURE),
         want,
         1e-9,
     );
@@ -241,12 +247,7 @@ fn ecd_is_the_mud_density_at_zero_flow() {
         (resources("j_well.json"), 1800.0),
     ] {
         let mut inst = started(&file, &[(vr::MUD_DENSITY, rho)]);
-        close(
-            "ECD at zero flow (kg/m³)",
-            get(&mut inst, vr::ECD),
-            rho,
-            1e-12,
-        );
+        reads(&mut inst, vr::ECD, "ECD at zero flow (kg/m³)", rho, 1e-12);
     }
 }
 
@@ -273,30 +274,34 @@ fn steady_standpipe_pressure_is_the_sum_of_the_drops() {
         (vr::MOTOR_DIFFERENTIAL_PRESSURE, motor),
     ];
     let mut inst = started(&data("vertical.json"), &inputs);
-    close(
+    reads(
+        &mut inst,
+        vr::STANDPIPE_PRESSURE,
         "steady start (Pa)",
-        get(&mut inst, vr::STANDPIPE_PRESSURE),
         by_hand,
         1e-12,
     );
-    close(
+    reads(
+        &mut inst,
+        vr::BIT_PRESSURE_DROP,
         "bit drop (Pa)",
-        get(&mut inst, vr::BIT_PRESSURE_DROP),
         bit_drop(RATED, NOZZLES),
         1e-12,
     );
     let bhp = choke_back_pressure(RATED, CHOKE) + annulus_friction(RATED) + RHO * G * VERTICAL_TVD;
-    close(
+    reads(
+        &mut inst,
+        vr::BOTTOMHOLE_PRESSURE,
         "circulating bottom-hole pressure (Pa)",
-        get(&mut inst, vr::BOTTOMHOLE_PRESSURE),
         bhp,
         1e-12,
     );
     // Constant inputs: it stays.
     assert_eq!(inst.do_step(0.0, 100.0), Status::Ok);
-    close(
+    reads(
+        &mut inst,
+        vr::STANDPIPE_PRESSURE,
         "after 100 s (Pa)",
-        get(&mut inst, vr::STANDPIPE_PRESSURE),
         by_hand,
         1e-9,
     );
@@ -306,13 +311,14 @@ fn steady_standpipe_pressure_is_the_sum_of_the_drops() {
     for k in 0..200 {
         assert_eq!(inst.do_step(f64::from(k), 1.0), Status::Ok);
     }
-    close(
+    reads(
+        &mut inst,
+        vr::STANDPIPE_PRESSURE,
         "after a pump start, 200 s (Pa)",
-        get(&mut inst, vr::STANDPIPE_PRESSURE),
         by_hand,
         1e-9,
     );
-    close("flow out (m³/s)", get(&mut inst, vr::FLOW_OUT), RATED, 1e-9);
+    reads(&mut inst, vr::FLOW_OUT, "flow out (m³/s)", RATED, 1e-9);
 }
 
 /// The slowest root of the linearized circuit's characteristic polynomial
@@ -433,9 +439,10 @@ fn bad_inputs_are_refused_by_name_and_the_instance_runs_on() {
     }
     // Nothing was applied: the run goes on steady.
     assert_eq!(inst.do_step(0.0, 1.0), Status::Ok);
-    close(
+    reads(
+        &mut inst,
+        vr::STANDPIPE_PRESSURE,
         "standpipe after the refusals (Pa)",
-        get(&mut inst, vr::STANDPIPE_PRESSURE),
         before,
         1e-9,
     );

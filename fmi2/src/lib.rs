@@ -118,6 +118,15 @@ pub struct Variable {
     pub max: f64,
 }
 
+/// The start value of the variable with value reference `vr` in `variables` (NaN if there is
+/// none): a model's defaults, read from its generated table.
+pub fn start_value(variables: &[Variable], vr: u32) -> f64 {
+    variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .map_or(f64::NAN, |v| v.start)
+}
+
 /// fmi2Status, in Rust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {

@@ -173,11 +173,7 @@ fn string_bore(sc: &Scenario, solid_bore: f64) -> Result<Vec<Conduit>, String> {
 }
 
 /// The hole pieces around md `top`–`bottom`.
-fn around<'a>(
-    holes: &'a [HolePiece],
-    top: f64,
-    bottom: f64,
-) -> impl Iterator<Item = &'a HolePiece> {
+fn around(holes: &[HolePiece], top: f64, bottom: f64) -> impl Iterator<Item = &HolePiece> {
     holes
         .iter()
         .filter(move |h| h.bottom > top.max(0.0) && h.top < bottom)

@@ -23,10 +23,7 @@ pub use generated::{GUID, MODEL_IDENTIFIER, VARIABLES, vr};
 fmi2::export_fmi2!(HydraulicsModel);
 
 fn start(r: u32) -> f64 {
-    VARIABLES
-        .iter()
-        .find(|v| v.vr == r)
-        .map_or(f64::NAN, |v| v.start)
+    fmi2::start_value(VARIABLES, r)
 }
 
 /// The parameters at modelDescription.xml's start values.

@@ -20,10 +20,7 @@ pub use generated::{GUID, MODEL_IDENTIFIER, VARIABLES, vr};
 fmi2::export_fmi2!(TopDriveModel);
 
 fn start(r: u32) -> f64 {
-    VARIABLES
-        .iter()
-        .find(|v| v.vr == r)
-        .map_or(f64::NAN, |v| v.start)
+    fmi2::start_value(VARIABLES, r)
 }
 
 /// The tuning of modelDescription.xml's start values.

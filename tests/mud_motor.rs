@@ -18,12 +18,12 @@ const SHORT: &str = concat!(
     "/tests/python/data/short_string.json"
 );
 
-/// Of the order of a 6¾-in. 7/8-lobe PDM: 14.6 L/rev, 8 MPa stall at 1900 L/min.
+/// Of the order of a 6¾-in. 7/8-lobe PDM: 14.6 L/rev, 5 MPa stall at 1900 L/min.
 const MOTOR: Motor = Motor {
     displacement: 0.0146,
     volumetric_efficiency: 0.9,
     torque_efficiency: 0.8,
-    stall_pressure: 8e6,
+    stall_pressure: 5e6,
     rated_flow: 0.0315,
     rotor_inertia: 0.5,
 };
@@ -228,4 +228,91 @@ fn on_bottom_the_motor_carries_the_bit_torque() {
         (wall - wall_rotary).abs() < 0.02 * surface,
         "{wall} vs {wall_rotary}"
     );
+}
+
+/// Fed faster than it drills, the bit's torque rises until the rotor stops: there the bit's
+/// torque is the motor's stall torque η_t V p_stall/2π at the rated flow [M1]–[M2], and the
+/// differential pressure the stall pressure; the bit turns at the string's speed from then on.
+#[test]
+fn the_rotor_stalls_at_the_stall_pressure() {
+    let mut sim = Simulation::from_scenario(&motor_string(), &pumping()).unwrap();
+    let feeding = Inputs {
+        block_velocity: 0.05,
+        ..pumping()
+    };
+    let out = run(&mut sim, feeding, 8.0);
+    let k = out
+        .iter()
+        .position(|o| o.motor.speed <= 0.0)
+        .unwrap_or_else(|| {
+            let o = out.last().unwrap();
+            panic!(
+                "no stall: TOB {} N·m, WOB {} N, rotor {} rad/s at the end",
+                o.torque_on_bit, o.weight_on_bit, o.motor.speed
+            )
+        });
+    let stall = MOTOR.torque_efficiency * MOTOR.displacement * MOTOR.stall_pressure / TAU;
+    let (o, before) = (&out[k], &out[k - 1]);
+    eprintln!(
+        "stall after {:.3} s: TOB {:.0} N·m vs stall torque {stall:.0} N·m, Δp {:.0} Pa (a step \
+         before: {:.0} Pa, rotor {:.3} rad/s) vs {:.0} Pa, WOB {:.0} N",
+        (k + 1) as f64 * 2e-3,
+        o.torque_on_bit,
+        o.motor.differential_pressure,
+        before.motor.differential_pressure,
+        before.motor.speed,
+        MOTOR.stall_pressure,
+        o.weight_on_bit
+    );
+    assert!((o.torque_on_bit - stall).abs() < 0.03 * stall);
+    assert!(
+        (o.motor.differential_pressure - MOTOR.stall_pressure).abs() < 0.02 * MOTOR.stall_pressure
+    );
+}
+
+/// The autodriller in its torque and differential-pressure modes, switched to from the WOB
+/// mode after 2 s, holds its setpoint within 3 % on average over the last 10 s of 60 s (it holds
+/// the measurement filtered over 1 s, as a rig's does). The setpoints ask for 5–7 % more WOB
+/// than the start's 100 kN: above about 112 kN this string's torsion grows into stick-slip.
+#[test]
+fn the_torque_and_pressure_modes_hold_their_setpoints() {
+    let holding = Inputs {
+        autodriller: true,
+        ..pumping()
+    };
+    for (mode, setpoint) in [(Mode::Torque, 5000.0), (Mode::DifferentialPressure, 2.7e6)] {
+        let mut sim = Simulation::from_scenario(&motor_string(), &holding).unwrap();
+        run(&mut sim, holding, 2.0);
+        let setpoints = Setpoints {
+            mode,
+            torque: 5000.0,
+            differential_pressure: 2.7e6,
+            ..Setpoints::DEFAULT
+        };
+        let out = run(
+            &mut sim,
+            Inputs {
+                setpoints,
+                ..holding
+            },
+            60.0,
+        );
+        let held = |o: &Outputs| match mode {
+            Mode::Torque => o.surface_torque,
+            _ => o.motor.differential_pressure,
+        };
+        let last = &out[out.len() - 5000..];
+        let value = mean(last.iter().map(held));
+        let spread = mean(last.iter().map(|o| (held(o) - value).powi(2))).sqrt();
+        eprintln!(
+            "{mode:?}: mean {value:.0} vs setpoint {setpoint:.0} ({:+.2} %), rms about it \
+             {spread:.0}, WOB {:.0} N at the end",
+            100.0 * (value - setpoint) / setpoint,
+            out.last().unwrap().weight_on_bit
+        );
+        assert!(
+            (value - setpoint).abs() < 0.03 * setpoint,
+            "{mode:?}: {value} vs {setpoint}"
+        );
+    }
 }

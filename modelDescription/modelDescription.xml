@@ -56,7 +56,7 @@
     <!-- 6 --><ScalarVariable name="bit_rotation_angle" valueReference="12" causality="output" variability="continuous" initial="calculated" description="bit rotation about its axis since the start">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 7 --><ScalarVariable name="bit_angular_velocity" valueReference="13" causality="output" variability="continuous" initial="calculated" description="bit spin rate">
+    <!-- 7 --><ScalarVariable name="bit_angular_velocity" valueReference="13" causality="output" variability="continuous" initial="calculated" description="bit spin rate (below a mud motor: the housing's plus the rotor's)">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- 8 --><ScalarVariable name="bit_north" valueReference="14" causality="output" variability="continuous" initial="calculated" description="bit centre position north of the rig floor">

@@ -30,7 +30,7 @@ def test_fmutool_check_passes(any_fmu):
 
 def test_model_structure_lists_every_output(md):
     outputs = [v for v in md.modelVariables if v.causality == "output"]
-    assert len(outputs) == 39
+    assert len(outputs) == 42
     assert [u.variable.name for u in md.outputs] == [v.name for v in outputs]
     assert [u.variable.name for u in md.initialUnknowns] == [v.name for v in outputs]
     units = {v.name: (v.unit, v.displayUnit) for v in md.modelVariables}

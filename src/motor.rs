@@ -4,8 +4,8 @@
 //!
 //! The motor is a volume machine with a leak: of the flow q through it, η_v q would fill the
 //! cavities, and the seal lines leak G Δp back past the rotor, so the rotor turns at
-//! ω = (2π/V)(η_v q − G Δp) [M1]. Read the other way, the rotor's speed sets the differential
-//! pressure Δp = (η_v q − V ω/2π)/G, and the pressure the torque T = η_t V Δp/2π [M2]. The
+//! ω = (2π/V)(η_v q − G Δp) \[M1\]. Read the other way, the rotor's speed sets the differential
+//! pressure Δp = (η_v q − V ω/2π)/G, and the pressure the torque T = η_t V Δp/2π \[M2\]. The
 //! leak G = η_v q_rated/p_stall makes the rotor stall (ω = 0) at the stall pressure at the rated
 //! flow; at a lower flow it stalls at a proportionally lower pressure, as the parallel
 //! speed–pressure lines of a PDM's performance chart say. Without flow the rotor is held by
@@ -69,18 +69,18 @@ impl Motor {
         Ok(())
     }
 
-    /// The seal lines' leak G (m³/(s·Pa)): η_v q_rated/p_stall [M1].
+    /// The seal lines' leak G (m³/(s·Pa)): η_v q_rated/p_stall \[M1\].
     pub fn leakage(&self) -> f64 {
         self.volumetric_efficiency * self.rated_flow / self.stall_pressure
     }
 
     /// The differential pressure across the motor at flow q (m³/s) with the rotor turning at ω
-    /// (rad/s) relative to the housing: Δp = (η_v q − V ω/2π)/G [M1].
+    /// (rad/s) relative to the housing: Δp = (η_v q − V ω/2π)/G \[M1\].
     pub fn differential_pressure(&self, flow: f64, speed: f64) -> f64 {
         (self.volumetric_efficiency * flow - self.displacement * speed / TAU) / self.leakage()
     }
 
-    /// The torque on the rotor at flow q and rotor speed ω: T = η_t V Δp/2π [M2].
+    /// The torque on the rotor at flow q and rotor speed ω: T = η_t V Δp/2π \[M2\].
     pub fn torque(&self, flow: f64, speed: f64) -> MotorTorque {
         let k = self.torque_efficiency * self.displacement / TAU;
         MotorTorque {
@@ -89,8 +89,8 @@ impl Motor {
         }
     }
 
-    /// The rotor speed (rad/s) at which the motor carries `torque` at flow q: [M1] with
-    /// Δp = 2π T/(η_t V) from [M2].
+    /// The rotor speed (rad/s) at which the motor carries `torque` at flow q: \[M1\] with
+    /// Δp = 2π T/(η_t V) from \[M2\].
     pub fn speed_at(&self, flow: f64, torque: f64) -> f64 {
         let dp = TAU * torque / (self.torque_efficiency * self.displacement);
         TAU / self.displacement * (self.volumetric_efficiency * flow - self.leakage() * dp)

@@ -146,7 +146,7 @@ impl Model {
         }
     }
 
-    /// The mud motor's rotor (docs/physics.md, "The mud motor", [M1]–[M3]): its inertia, on the
+    /// The mud motor's rotor (docs/physics.md, "The mud motor", \[M1\]–\[M3\]): its inertia, on the
     /// housing's and its own angle alike since it turns with both, and the motor's torque T on
     /// its own angle (the torque and its reaction on the housing do no work on the housing's
     /// angle). Statics holds the rotor angle, which has no stiffness, where it is: its steady

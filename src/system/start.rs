@@ -105,7 +105,7 @@ impl Model {
     /// Starts the autodriller from the surface measurements at the start and checkpoints the
     /// drilling process: as if drilling had gone on forever at the steady state. The torque's
     /// sensitivity to the WOB is the steady TOB/WOB (the bit's radius without a WOB), the
-    /// pressure's to the torque 2π/(η_t V) by [M2].
+    /// pressure's to the torque 2π/(η_t V) by \[M2\].
     pub fn start_feed(&mut self, at: &Measured) {
         let per_torque = self.string.motor().map_or(0.0, |(_, m)| {
             std::f64::consts::TAU / (m.torque_efficiency * m.displacement)
@@ -133,7 +133,7 @@ impl Model {
     /// ROP mode's setpoint, the torque and pressure modes starting at the WOB setpoint): the
     /// string is fed at its ROP and statics balances its load. Below a mud motor the bit turns
     /// at the top-drive speed plus the rotor's, and the rotor at the speed at which the motor
-    /// carries the bit's torque ([M1]–[M2]): found by fixed-point iteration, which contracts as
+    /// carries the bit's torque (\[M1\]–\[M2\]): found by fixed-point iteration, which contracts as
     /// the motor's speed drop is steeper than the torque's change with the speed.
     fn steady_drilling(&mut self) -> Result<(), Error> {
         let (spin, w0, mut vb) = (self.top.speed, self.wob_setpoint, self.top.block_velocity);

@@ -11,6 +11,7 @@
 //! modelDescription.xml) and its variable table, generated from the XML. Then the rig, from the
 //! one description in rig.rs, checked against its FMUs' model descriptions before anything is
 //! written: rig/SystemStructure.ssd, rig/rig.ssp (that SSD with its FMUs in its resources/),
+//! rig/rig_mud.ssp (the rig with mud's SSD with its three FMUs),
 //! rig/OspSystemStructure.xml and next to it the OSP-IS model descriptions
 //! (`rig/<Model>_OspModelDescription.xml`, hand-written in the workspace's rig/).
 //!
@@ -87,29 +88,37 @@ fn run() -> Result<(), String> {
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
     let mut mds = BTreeMap::new();
     let mut omds = BTreeMap::new();
-    for f in FMUS.iter().filter(|f| in_rig(f)) {
+    for f in &FMUS {
         let xml = read(&root.join(f.description_dir).join("modelDescription.xml"))?;
         mds.insert(f.identifier.to_string(), fmi2_codegen::parse(&xml)?);
-        let omd = format!("rig/{}_OspModelDescription.xml", f.identifier);
-        omds.insert(f.identifier.to_string(), read(&root.join(omd))?);
+        if rig::RIG.components.contains(&f.identifier) {
+            let omd = format!("rig/{}_OspModelDescription.xml", f.identifier);
+            omds.insert(f.identifier.to_string(), read(&root.join(omd))?);
+        }
     }
-    let ssd = rig::ssd(&mds)?;
+    let ssd = rig::ssd(&rig::RIG, &mds)?;
     let osp = rig::osp();
     rig::check(&ssd, &osp, &omds, &mds).map_err(|e| format!("the rig's files: {e}"))?;
-    let mut rig = vec![("SystemStructure.ssd".to_string(), ssd.clone().into_bytes())];
+    let mud_ssd = rig::ssd(&rig::MUD_RIG, &mds)?;
+    rig::check_ssd(&mud_ssd, &mds).map_err(|e| format!("the mud rig's SSD: {e}"))?;
+    let mut fmus = BTreeMap::new();
     for f in &FMUS {
         let out = out_dir.join(format!("{}.fmu", f.identifier));
         let files = contents(f, &root, &target)?;
         write_zip(&out, &files)?;
         println!("wrote {} ({} files)", out.display(), files.len());
-        if in_rig(f) {
-            let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-            rig.push((format!("resources/{}.fmu", f.identifier), fmu));
-        }
+        let fmu = std::fs::read(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        fmus.insert(f.identifier, fmu);
     }
     let dir = out_dir.join("rig");
     std::fs::create_dir_all(&dir).map_err(|e| format!("rig/: {e}"))?;
-    write_zip(&dir.join("rig.ssp"), &rig)?;
+    for (r, ssd) in [(&rig::RIG, &ssd), (&rig::MUD_RIG, &mud_ssd)] {
+        let mut archive = vec![("SystemStructure.ssd".to_string(), ssd.clone().into_bytes())];
+        for &c in r.components {
+            archive.push((format!("resources/{c}.fmu"), fmus[c].clone()));
+        }
+        write_zip(&dir.join(format!("{}.ssp", r.name)), &archive)?;
+    }
     let mut files = vec![
         ("SystemStructure.ssd".to_string(), ssd),
         ("OspSystemStructure.xml".to_string(), osp),
@@ -124,14 +133,11 @@ fn run() -> Result<(), String> {
         let p = dir.join(name);
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
     }
-    println!("wrote {}: rig.ssp, its SSD, the OSP files", dir.display());
+    println!(
+        "wrote {}: rig.ssp, its SSD, the OSP files, rig_mud.ssp",
+        dir.display()
+    );
     Ok(())
-}
-
-/// Whether the rig (rig.rs's components) holds the FMU: Hydraulics.fmu is built on its own until
-/// the rig with mud.
-fn in_rig(f: &Fmu) -> bool {
-    rig::COMPONENTS.contains(&f.identifier)
 }
 
 /// The files of one FMU: (path in the archive, bytes).

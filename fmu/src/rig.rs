@@ -23,34 +23,91 @@ enum Value {
 /// when it is initialized with their set's name.
 const OPERATING_POINT: &str = "30rpm";
 
-/// The components, in the files' order; each is the FMU of the same identifier.
-pub const COMPONENTS: [&str; 2] = ["TopDrive", "Drillstring"];
+/// One rig: its file's name, its components (each the FMU of the same identifier, in the
+/// files' order), its operating point (component, variable, value), its connections
+/// (component, output, component, input) and the outputs declared as connectors besides the
+/// connected ones (fmpy.ssp records connectors only).
+pub struct Rig {
+    /// The SSP file's stem in rig/.
+    pub name: &'static str,
+    /// The name of the operating point's parameter set.
+    pub operating_point: &'static str,
+    /// The components.
+    pub components: &'static [&'static str],
+    parameters: &'static [(&'static str, &'static str, Value)],
+    connections: &'static [(&'static str, &'static str, &'static str, &'static str)],
+    recorded: &'static [(&'static str, &'static str)],
+}
 
-/// The operating point, (component, variable, value): the stiff PI at 30 rpm, the string started
-/// at that speed, and the drive's torque started at the string's steady surface torque there
-/// (what python/rig.py's steady_surface_torque reads from the string; tests/python/test_engines.py
-/// checks the value).
-const PARAMETERS: [(&str, &str, Value); 4] = [
-    ("TopDrive", "controller", Value::String("stiff_pi")),
-    ("TopDrive", "speed_setpoint", Value::Real(PI)),
-    ("TopDrive", "surface_torque", Value::Real(6733.0)),
-    ("Drillstring", "top_drive_speed", Value::Real(PI)),
-];
-
-/// The connections, (component, output, component, input): speed down, torque back.
+/// The rig: the stiff PI at 30 rpm, the string started at that speed, and the drive's torque
+/// started at the string's steady surface torque there (what python/rig.py's
+/// steady_surface_torque reads from the string; tests/python/test_engines.py checks the value);
+/// speed down, torque back.
 #[rustfmt::skip]
-const CONNECTIONS: [(&str, &str, &str, &str); 2] = [
-    ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
-    ("Drillstring", "surface_torque", "TopDrive", "surface_torque"),
-];
+pub const RIG: Rig = Rig {
+    name: "rig",
+    operating_point: OPERATING_POINT,
+    components: &["TopDrive", "Drillstring"],
+    parameters: &[
+        ("TopDrive", "controller", Value::String("stiff_pi")),
+        ("TopDrive", "speed_setpoint", Value::Real(PI)),
+        ("TopDrive", "surface_torque", Value::Real(6733.0)),
+        ("Drillstring", "top_drive_speed", Value::Real(PI)),
+    ],
+    connections: &[
+        ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
+        ("Drillstring", "surface_torque", "TopDrive", "surface_torque"),
+    ],
+    recorded: &[
+        ("TopDrive", "motor_torque"),
+        ("Drillstring", "bit_angular_velocity"),
+        ("Drillstring", "stick_slip_index"),
+    ],
+};
 
-/// The outputs declared as connectors besides the connected ones: fmpy.ssp records connectors
-/// only.
-const RECORDED: [(&str, &str); 3] = [
-    ("TopDrive", "motor_torque"),
-    ("Drillstring", "bit_angular_velocity"),
-    ("Drillstring", "stick_slip_index"),
-];
+/// The flow of the mud rig's operating point (m³/s): 3400 L/min, the shipped motor's rated
+/// flow.
+const MUD_FLOW: f64 = 0.0567;
+
+/// The rig with mud (docs/hydraulics.md, "The mud rig"): the shipped motor well (motor.json)
+/// drilled at 60 rpm on the stiff PI, the mud pumped at 3400 L/min of 1200 kg/m³ through
+/// Hydraulics.fmu, whose bit flow turns the string's motor, whose differential pressure adds to
+/// the standpipe's and whose ROP adds the drilled volume. The drive's torque starts at the motor
+/// well's steady surface torque there (tests/python/test_mud_rig.py checks it).
+#[rustfmt::skip]
+pub const MUD_RIG: Rig = Rig {
+    name: "rig_mud",
+    operating_point: "60rpm_3400lpm",
+    components: &["TopDrive", "Drillstring", "Hydraulics"],
+    parameters: &[
+        ("TopDrive", "controller", Value::String("stiff_pi")),
+        ("TopDrive", "speed_setpoint", Value::Real(2.0 * PI)),
+        ("TopDrive", "surface_torque", Value::Real(4962.0)),
+        ("Drillstring", "config_file", Value::String("motor.json")),
+        ("Drillstring", "mud_density", Value::Real(1200.0)),
+        ("Drillstring", "top_drive_speed", Value::Real(2.0 * PI)),
+        ("Drillstring", "flow_rate", Value::Real(MUD_FLOW)),
+        ("Hydraulics", "config_file", Value::String("motor.json")),
+        ("Hydraulics", "mud_density", Value::Real(1200.0)),
+        ("Hydraulics", "pump_flow_rate", Value::Real(MUD_FLOW)),
+    ],
+    connections: &[
+        ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),
+        ("Drillstring", "surface_torque", "TopDrive", "surface_torque"),
+        ("Hydraulics", "bit_flow_rate", "Drillstring", "flow_rate"),
+        ("Drillstring", "motor_differential_pressure", "Hydraulics", "motor_differential_pressure"),
+        ("Drillstring", "rop", "Hydraulics", "rop"),
+    ],
+    recorded: &[
+        ("TopDrive", "motor_torque"),
+        ("Drillstring", "bit_angular_velocity"),
+        ("Drillstring", "motor_speed"),
+        ("Drillstring", "weight_on_bit"),
+        ("Hydraulics", "standpipe_pressure"),
+        ("Hydraulics", "bottomhole_pressure"),
+        ("Hydraulics", "ecd"),
+    ],
+};
 
 /// The angular mechanical ports (torque, angular velocity) of the coupling, (simulator, variable
 /// group of its OSP-IS model description): OspSystemStructure.xml connects these two.
@@ -82,7 +139,7 @@ fn value_xml(prefix: &str, v: Value) -> String {
 /// the bound parameters, each of the kind of its causality (SSP asks for that); a bound input that
 /// is not connected (`speed_setpoint`) is no connector, because fmpy.ssp feeds every input
 /// connector its connection's value, 0 when there is none, at every step.
-pub fn ssd(mds: &BTreeMap<String, Description>) -> Result<String, String> {
+pub fn ssd(rig: &Rig, mds: &BTreeMap<String, Description>) -> Result<String, String> {
     let mut s = String::new();
     writeln!(s, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(s, "{HEADER}").unwrap();
@@ -91,25 +148,28 @@ pub fn ssd(mds: &BTreeMap<String, Description>) -> Result<String, String> {
         r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
     xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="rig">
-  <ssd:System name="rig">
-    <ssd:Elements>"#
+    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="{0}">
+  <ssd:System name="{0}">
+    <ssd:Elements>"#,
+        rig.name
     )
     .unwrap();
-    for c in COMPONENTS {
+    for &c in rig.components {
         let md = &mds[c];
         let mut names: Vec<&str> = Vec::new();
-        let bound_parameters = PARAMETERS
+        let bound_parameters = rig
+            .parameters
             .iter()
             .filter(|p| p.0 == c)
             .map(|p| p.1)
             .filter(|n| variable(md, n).is_ok_and(|v| v.causality == "parameter"));
-        let connected = CONNECTIONS
+        let connected = rig
+            .connections
             .iter()
             .flat_map(|k| [(k.0, k.1), (k.2, k.3)])
             .filter(|e| e.0 == c)
             .map(|e| e.1);
-        let recorded = RECORDED.iter().filter(|r| r.0 == c).map(|r| r.1);
+        let recorded = rig.recorded.iter().filter(|r| r.0 == c).map(|r| r.1);
         for n in bound_parameters.chain(connected).chain(recorded) {
             if !names.contains(&n) {
                 names.push(n);
@@ -136,11 +196,12 @@ pub fn ssd(mds: &BTreeMap<String, Description>) -> Result<String, String> {
         <ssd:ParameterBindings>
           <ssd:ParameterBinding>
             <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="{OPERATING_POINT}">
-                <ssv:Parameters>"#
+              <ssv:ParameterSet version="1.0" name="{}">
+                <ssv:Parameters>"#,
+            rig.operating_point
         )
         .unwrap();
-        for (_, n, v) in PARAMETERS.iter().filter(|p| p.0 == c) {
+        for (_, n, v) in rig.parameters.iter().filter(|p| p.0 == c) {
             writeln!(
                 s,
                 r#"                  <ssv:Parameter name="{n}">{}</ssv:Parameter>"#,
@@ -160,7 +221,7 @@ pub fn ssd(mds: &BTreeMap<String, Description>) -> Result<String, String> {
         .unwrap();
     }
     writeln!(s, "    </ssd:Elements>\n    <ssd:Connections>").unwrap();
-    for (a, x, b, y) in CONNECTIONS {
+    for (a, x, b, y) in rig.connections {
         writeln!(
             s,
             r#"      <ssd:Connection startElement="{a}" startConnector="{x}" endElement="{b}" endConnector="{y}"/>"#
@@ -201,14 +262,14 @@ pub fn osp() -> String {
   <Simulators>"#
     )
     .unwrap();
-    for c in COMPONENTS {
+    for &c in RIG.components {
         writeln!(
             s,
             r#"    <Simulator name="{c}" source="../{c}.fmu">
       <InitialValues>"#
         )
         .unwrap();
-        for (_, n, v) in PARAMETERS.iter().filter(|p| p.0 == c) {
+        for (_, n, v) in RIG.parameters.iter().filter(|p| p.0 == c) {
             writeln!(
                 s,
                 r#"        <InitialValue variable="{n}">{}</InitialValue>"#,
@@ -334,18 +395,16 @@ fn parse<'a>(name: &str, text: &'a str) -> Result<roxmltree::Document<'a>, Strin
     roxmltree::Document::parse(text).map_err(|e| format!("{name}: {e}"))
 }
 
-/// Checks the rig's files against the FMUs' model descriptions (`mds`, by model identifier):
-/// every bound parameter, connector, connection, initial value and OSP-IS variable names a
-/// variable of its FMU, with its type, causality and unit; no binding sits at System level (Ecos
-/// ignores those); each OSP-IS variable group a connection names exists; the SSD and the OSP file
-/// set the same operating point and connect the same variables. `omds` are the OSP-IS model
-/// descriptions' texts, by model identifier.
-pub fn check(
-    ssd: &str,
-    osp: &str,
-    omds: &BTreeMap<String, String>,
-    mds: &BTreeMap<String, Description>,
-) -> Result<(), String> {
+/// The start values (component, variable) → (type, value) and the connections an SSD sets.
+type SsdContent = (
+    BTreeMap<(String, String), (String, String)>,
+    BTreeSet<(String, String, String, String)>,
+);
+
+/// Checks an SSD against the FMUs' model descriptions (`mds`, by model identifier): every bound
+/// parameter, connector and connection names a variable of its FMU, with its type and
+/// causality; no binding sits at System level (Ecos ignores those). Returns what it sets.
+pub fn check_ssd(ssd: &str, mds: &BTreeMap<String, Description>) -> Result<SsdContent, String> {
     let doc = parse("SystemStructure.ssd", ssd)?;
     let system = doc
         .root_element()
@@ -405,6 +464,21 @@ pub fn check(
         ssp_pairs.insert((a, x, b, y));
     }
 
+    Ok((ssp_values, ssp_pairs))
+}
+
+/// Checks the rig's files against the FMUs' model descriptions (`mds`, by model identifier):
+/// the SSD as [`check_ssd`] does; every initial value and OSP-IS variable names a variable of
+/// its FMU, with its type, causality and unit; each OSP-IS variable group a connection names
+/// exists; the SSD and the OSP file set the same operating point and connect the same
+/// variables. `omds` are the OSP-IS model descriptions' texts, by model identifier.
+pub fn check(
+    ssd: &str,
+    osp: &str,
+    omds: &BTreeMap<String, String>,
+    mds: &BTreeMap<String, Description>,
+) -> Result<(), String> {
+    let (ssp_values, ssp_pairs) = check_ssd(ssd, mds)?;
     let doc = parse("OspSystemStructure.xml", osp)?;
     let mut osp_values = BTreeMap::new();
     let mut ports = BTreeMap::new();
@@ -488,12 +562,15 @@ mod tests {
         for (id, dir) in [
             ("Drillstring", "modelDescription"),
             ("TopDrive", "topdrive"),
+            ("Hydraulics", "hydraulics"),
         ] {
             let text =
                 std::fs::read_to_string(root.join(dir).join("modelDescription.xml")).unwrap();
             mds.insert(id.to_string(), fmi2_codegen::parse(&text).unwrap());
             let omd = root.join(format!("rig/{id}_OspModelDescription.xml"));
-            omds.insert(id.to_string(), std::fs::read_to_string(omd).unwrap());
+            if let Ok(text) = std::fs::read_to_string(omd) {
+                omds.insert(id.to_string(), text);
+            }
         }
         (mds, omds)
     }
@@ -501,14 +578,34 @@ mod tests {
     #[test]
     fn the_shipped_rig_passes() {
         let (mds, omds) = sources();
-        check(&ssd(&mds).unwrap(), &osp(), &omds, &mds).unwrap();
+        check(&ssd(&RIG, &mds).unwrap(), &osp(), &omds, &mds).unwrap();
+    }
+
+    /// The mud rig's SSD names only variables its three FMUs have, of their types and
+    /// causalities, and connects the bit flow, the motor's pressure and the ROP.
+    #[test]
+    fn the_shipped_mud_rig_passes() {
+        let (mds, _) = sources();
+        let (values, pairs) = check_ssd(&ssd(&MUD_RIG, &mds).unwrap(), &mds).unwrap();
+        assert_eq!(pairs.len(), 5);
+        assert!(pairs.contains(&(
+            "Hydraulics".into(),
+            "bit_flow_rate".into(),
+            "Drillstring".into(),
+            "flow_rate".into()
+        )));
+        assert_eq!(values.len(), MUD_RIG.parameters.len());
+        let bad = ssd(&MUD_RIG, &mds)
+            .unwrap()
+            .replace(r#"name="pump_flow_rate""#, r#"name="pump_rate""#);
+        assert!(check_ssd(&bad, &mds).unwrap_err().contains("pump_rate"));
     }
 
     /// Each file with one name changed to one no FMU has, or one binding moved: `check` names it.
     #[test]
     fn a_name_no_fmu_has_fails() {
         let (mds, omds) = sources();
-        let (s, o) = (ssd(&mds).unwrap(), osp());
+        let (s, o) = (ssd(&RIG, &mds).unwrap(), osp());
         let err = |s: &str, o: &str, omds: &BTreeMap<String, String>| {
             check(s, o, omds, &mds).unwrap_err()
         };

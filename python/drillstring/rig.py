@@ -42,14 +42,15 @@ CONNECTIONS = [
 ]
 
 
-def steady_surface_torque(speed, fmu=DRILLSTRING, wob=None):
+def steady_surface_torque(speed, fmu=DRILLSTRING, wob=None, extra=None):
     """The string's surface torque in its steady start at top-drive speed `speed` (rad/s) and
-    WOB setpoint `wob` (N; None: the FMU's): what the top drive carries at t = 0, so that the
-    rig starts in steady drilling."""
+    WOB setpoint `wob` (N; None: the FMU's), any other start values in `extra`: what the top
+    drive carries at t = 0, so that the rig starts in steady drilling."""
     model = Model(fmu)
     inst = model.instance("steady")
     try:
-        inst.start({"top_drive_speed": speed, **({} if wob is None else {"wob_setpoint": wob})})
+        values = {"top_drive_speed": speed, **({} if wob is None else {"wob_setpoint": wob})}
+        inst.start({**values, **(extra or {})})
         return inst.get("surface_torque")[0]
     finally:
         inst.free()
@@ -95,10 +96,10 @@ def operating_point(ssp=SSP):
     return name, values
 
 
-def table(rows, step):
-    """The recorded signals of the steps' end points: rows of SIGNALS' values, one per step."""
+def table(rows, step, signals=SIGNALS):
+    """The recorded signals of the steps' end points: rows of `signals`' values, one per step."""
     out = {"time": step * np.arange(1, len(rows) + 1)}
-    out.update(dict(zip(SIGNALS, np.array(rows).T)))
+    out.update(dict(zip(signals, np.array(rows).T)))
     return out
 
 
@@ -223,31 +224,53 @@ def run_ecos(stop, step, values=None, ssp=SSP, label=None):
     return table(rows, step)
 
 
-def run_reference(values, stop, step, label=None, fmus=None):
+def run_reference(
+    values,
+    stop,
+    step,
+    label=None,
+    fmus=None,
+    connections=CONNECTIONS,
+    signals=SIGNALS,
+    schedule=None,
+):
     """One rig run in this module's own master loop, from `values` (as point() gives them) and
-    no system file: each FMU started at its values, then every step both FMUs step from t with
-    the inputs their partner's outputs had at t (libcosim's and Ecos' fixed-step scheme)."""
+    no system file: each FMU started at its values, its connected inputs at the outputs of the
+    FMUs started before it, then every step every FMU steps from t with
+    the inputs their partners' outputs had at t (libcosim's and Ecos' fixed-step scheme).
+    `schedule(t)`, if given, sets {"Component.input": value} before the step from t."""
     fmus = fmus or {"TopDrive": TOPDRIVE, "Drillstring": DRILLSTRING}
     models = {c: Model(path) for c, path in fmus.items()}
     slaves = {c: m.instance(c) for c, m in models.items()}
-    for c, s in slaves.items():
-        s.start({k.split(".")[1]: x for k, x in values.items() if k.split(".")[0] == c})
 
     def get(c, name):
         return slaves[c].get(name)[0]
 
-    rows = []
-    for k in steps(stop, step, label):
-        inputs = [(b, y, get(a, x)) for a, x, b, y in CONNECTIONS]
-        for b, y, x in inputs:
-            slaves[b].set({y: x})
-        for s in slaves.values():
-            s.step(k * step, step)
-        rows.append([get(fmu, name) for name, fmu in SIGNALS.items()])
-    for c, s in slaves.items():
-        s.free()
-        models[c].close()
-    return table(rows, step)
+    try:
+        # In order, each FMU's connected inputs start at the outputs of those started before it:
+        # what libcosim and Ecos pass during initialization.
+        for i, (c, s) in enumerate(slaves.items()):
+            before = list(slaves)[:i]
+            fed = {y: get(a, x) for a, x, b, y in connections if b == c and a in before}
+            own = {k.split(".")[1]: x for k, x in values.items() if k.split(".")[0] == c}
+            s.start({**own, **fed})
+
+        rows = []
+        for k in steps(stop, step, label):
+            inputs = [(b, y, get(a, x)) for a, x, b, y in connections]
+            for b, y, x in inputs:
+                slaves[b].set({y: x})
+            for key, x in (schedule(k * step) if schedule else {}).items():
+                c, name = key.split(".")
+                slaves[c].set({name: x})
+            for s in slaves.values():
+                s.step(k * step, step)
+            rows.append([get(fmu, name) for name, fmu in signals.items()])
+    finally:
+        for c, s in slaves.items():
+            s.free()
+            models[c].close()
+    return table(rows, step, signals)
 
 
 MASTERS = {"libcosim": run_libcosim, "fmpy": run_fmpy, "ecos": run_ecos}
@@ -273,6 +296,10 @@ def ssi(r, window):
 
 
 def main(a, model):
+    if a.mud:
+        from . import mud
+
+        return mud.main(a)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     speed, wob = a.top_drive_speed, a.wob_setpoint

@@ -27,7 +27,9 @@ from drillstring.signal import rad_s
 
 DISCARD, ERROR = 2, 3
 OTHER_GUID = "{00000000-0000-0000-0000-000000000000}"
-FORMAT_VERSION = 6  # fmi2/src/state_format.rs VERSION: the motor and the autodriller modes made it 6
+FORMAT_VERSION = (
+    6  # fmi2/src/state_format.rs VERSION: the motor and the autodriller modes made it 6
+)
 # Resident memory may grow by first-touched heap pages; the C heap in use must not.
 RSS_LIMIT_KB = 1024
 HEAP_LIMIT_KB = 128

@@ -2,6 +2,8 @@
 //! off bottom and lowered back onto the bottom it cut, the hook load rotating off bottom, the
 //! drill-off test against its closed form, and the block's travel limit.
 
+mod common;
+use common::steps_of_2ms;
 use drillstring::adapter::{Drillstring, GUID, vr};
 use drillstring::config::Scenario;
 use drillstring::simulation::{Outputs, Simulation};
@@ -38,13 +40,7 @@ fn run(sim: &mut Simulation, block: f64, seconds: f64) -> Vec<Outputs> {
         ..sim.model().inputs()
     };
     sim.model_mut().set_inputs(&inputs);
-    let n = (seconds / 2e-3).round() as usize;
-    (0..n)
-        .map(|_| {
-            sim.step(2e-3).unwrap();
-            sim.outputs()
-        })
-        .collect()
+    steps_of_2ms(sim, seconds)
 }
 
 /// The string's axial compliance top to bit, Σ L/(EA) over its sections (m/N).

@@ -3,11 +3,13 @@
 //! differential-pressure modes holding their setpoints. Print the figures with
 //! `cargo test --release --test mud_motor -- --nocapture`.
 
+mod common;
+use common::{steps_of_2ms, tangent};
 use drillstring::config::Scenario;
 use drillstring::feed::{Mode, Setpoints};
 use drillstring::motor::Motor;
 use drillstring::simulation::{Outputs, Simulation};
-use drillstring::solver::{Dynamics, Tangent};
+use drillstring::solver::Dynamics;
 use drillstring::string::FIRST_FREE;
 use drillstring::system::{Inputs, Model};
 use std::f64::consts::TAU;
@@ -51,13 +53,7 @@ fn pumping() -> Inputs {
 /// Steps of 2 ms for `seconds` with `inputs`, the outputs after each.
 fn run(sim: &mut Simulation, inputs: Inputs, seconds: f64) -> Vec<Outputs> {
     sim.model_mut().set_inputs(&inputs);
-    let n = (seconds / 2e-3).round() as usize;
-    (0..n)
-        .map(|_| {
-            sim.step(2e-3).unwrap();
-            sim.outputs()
-        })
-        .collect()
+    steps_of_2ms(sim, seconds)
 }
 
 fn mean(xs: impl Iterator<Item = f64>) -> f64 {
@@ -98,15 +94,15 @@ fn the_rotor_tangent_matches_finite_differences() {
     ] {
         let mut values = vec![0.0; pattern.nnz()];
         let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
-        let t = Tangent {
-            values: &mut values,
-            c_acc: c[0],
-            c_vel: c[1],
-            c_pos: c[2],
-            w,
-            elements: true,
-        };
-        model.evaluate(0.0, &q, &v, &a, &mut i, &mut f, Some(t));
+        model.evaluate(
+            0.0,
+            &q,
+            &v,
+            &a,
+            &mut i,
+            &mut f,
+            Some(tangent(&mut values, c, w)),
+        );
         let entry = |row: usize, col: usize| {
             pattern
                 .position(row - FIRST_FREE, col - FIRST_FREE)

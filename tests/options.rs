@@ -10,7 +10,7 @@ use drillstring::config::Scenario;
 use drillstring::contact::{ContactParams, contact_load};
 use drillstring::imbalance::Imbalance;
 use drillstring::simulation::Simulation;
-use drillstring::solver::{Dynamics, Tangent};
+use drillstring::solver::Dynamics;
 use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{GRAVITY, Inputs, Model};
 use drillstring::well::{EllipseSearch, Shape, Vec3, paper_closest_point};
@@ -296,14 +296,7 @@ fn imbalance_jacobian_matches_finite_differences() {
         for (mdl, sign) in [(&mut model, 1.0), (&mut bare, -1.0)] {
             let mut values = vec![0.0; pattern.nnz()];
             let (mut i, mut f) = (vec![0.0; n], vec![0.0; n]);
-            let t = Tangent {
-                values: &mut values,
-                c_acc: c[0],
-                c_vel: c[1],
-                c_pos: c[2],
-                w,
-                elements: true,
-            };
+            let t = tangent(&mut values, c, w);
             mdl.evaluate(0.0, &q, &v, &a, &mut i, &mut f, Some(t));
             for (x, d) in matrix.iter_mut().zip(dense(&pattern, &values)) {
                 *x += sign * d;

@@ -72,8 +72,10 @@ const MUD_FLOW: f64 = 0.0567;
 /// The rig with mud (docs/hydraulics.md, "The mud rig"): the shipped motor well (motor.json)
 /// drilled at 60 rpm on the stiff PI, the mud pumped at 3400 L/min of 1200 kg/m³ through
 /// Hydraulics.fmu, whose bit flow turns the string's motor, whose differential pressure adds to
-/// the standpipe's and whose ROP adds the drilled volume. The drive's torque starts at the motor
-/// well's steady surface torque there (tests/python/test_mud_rig.py checks it).
+/// the standpipe's and whose ROP adds the drilled volume, through six 14/32-in. nozzles (the
+/// default three 12/32-in. would drop 47 MPa at this flow). The drive's torque, the circuit's
+/// motor pressure and ROP start at the motor well's steady values there, so that every engine
+/// starts steady (tests/python/test_mud_rig.py checks them).
 #[rustfmt::skip]
 pub const MUD_RIG: Rig = Rig {
     name: "rig_mud",
@@ -90,6 +92,9 @@ pub const MUD_RIG: Rig = Rig {
         ("Hydraulics", "config_file", Value::String("motor.json")),
         ("Hydraulics", "mud_density", Value::Real(1200.0)),
         ("Hydraulics", "pump_flow_rate", Value::Real(MUD_FLOW)),
+        ("Hydraulics", "bit_nozzle_area", Value::Real(6.0e-4)),
+        ("Hydraulics", "motor_differential_pressure", Value::Real(1.2195e6)),
+        ("Hydraulics", "rop", Value::Real(0.008824)),
     ],
     connections: &[
         ("TopDrive", "top_drive_speed", "Drillstring", "top_drive_speed"),

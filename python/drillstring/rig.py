@@ -103,9 +103,9 @@ def table(rows, step, signals=SIGNALS):
     return out
 
 
-def run_fmpy(stop, step, values=None, ssp=SSP, label=None):
-    """One rig run in fmpy.ssp from rig.ssp: its operating point, any of it replaced by `values`
-    (as point() gives them)."""
+def run_fmpy(stop, step, values=None, ssp=SSP, label=None, signals=SIGNALS):
+    """One rig run in fmpy.ssp from `ssp` (rig.ssp): its operating point, any of it replaced by
+    `values` (as point() gives them), recording `signals`."""
     from fmpy.ssp import simulation as sim
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
@@ -155,7 +155,7 @@ def run_fmpy(stop, step, values=None, ssp=SSP, label=None):
     # fmpy.ssp's row at time t holds the outputs after the step from t; its loop, on a summed
     # time, may take one step more than stop/step.
     r = r[: round(stop / step)]
-    return table(np.array([r[f"{fmu}.{name}"] for name, fmu in SIGNALS.items()]).T, step)
+    return table(np.array([r[f"{fmu}.{name}"] for name, fmu in signals.items()]).T, step, signals)
 
 
 def feed_inputs(components, connections, get_value):

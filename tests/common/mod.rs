@@ -1,7 +1,8 @@
 //! Builders shared by the validation tests.
 #![allow(dead_code)]
 
-use drillstring::solver::{Dynamics, SparsePattern};
+use drillstring::simulation::{Outputs, Simulation};
+use drillstring::solver::{Dynamics, SparsePattern, Tangent};
 use drillstring::string::FIRST_FREE;
 use drillstring::string::{DrillString, Material, MeshRule, SectionSpec};
 use drillstring::system::{Model, StringParams};
@@ -87,4 +88,28 @@ pub fn dense(pattern: &SparsePattern, values: &[f64]) -> Vec<f64> {
         }
     }
     d
+}
+
+/// The whole iteration matrix c_acc ∂I/∂q̈ + c_vel ∂I/∂q̇ + c_pos ∂I/∂q + w (…∂F…) into `values`,
+/// `c` = [c_acc, c_vel, c_pos].
+pub fn tangent(values: &mut [f64], c: [f64; 3], w: f64) -> Tangent<'_> {
+    Tangent {
+        values,
+        c_acc: c[0],
+        c_vel: c[1],
+        c_pos: c[2],
+        w,
+        elements: true,
+    }
+}
+
+/// Steps of 2 ms for `seconds` at the inputs in effect, the outputs after each.
+pub fn steps_of_2ms(sim: &mut Simulation, seconds: f64) -> Vec<Outputs> {
+    let n = (seconds / 2e-3).round() as usize;
+    (0..n)
+        .map(|_| {
+            sim.step(2e-3).unwrap();
+            sim.outputs()
+        })
+        .collect()
 }

@@ -6,16 +6,30 @@ import pytest
 
 from conftest import DATA
 from drillstring import mud, rig
+from drillstring.fmu import Model
 
 SHORT_MOTOR = DATA / "short_motor.json"
+# The connectors rig_mud.ssp records (fmpy.ssp reads connectors only).
+RECORDED = ["standpipe_pressure", "ecd", "bit_angular_velocity", "motor_speed", "weight_on_bit"]
 MPA = 1e-6
 
 
-def test_the_operating_point_starts_the_drive_at_the_strings_torque():
+def test_the_operating_point_starts_every_fmu_steady():
+    """The drive's torque and the circuit's motor pressure and ROP start at the string's steady
+    values (1e-3), the string's flow at the pump's."""
     _, point = rig.operating_point(mud.MUD_SSP)
     values = {k.split(".")[1]: v for k, v in point.items() if k.startswith("Drillstring.")}
-    torque = rig.steady_surface_torque(values.pop("top_drive_speed"), extra=values)
-    assert point["TopDrive.surface_torque"] == pytest.approx(torque, rel=2e-3)
+    model = Model(rig.DRILLSTRING)
+    inst = model.instance("steady")
+    try:
+        inst.start(values)
+        torque, dp, rop = inst.get("surface_torque", "motor_differential_pressure", "rop")
+    finally:
+        inst.free()
+        model.close()
+    assert point["TopDrive.surface_torque"] == pytest.approx(torque, rel=1e-3)
+    assert point["Hydraulics.motor_differential_pressure"] == pytest.approx(dp, rel=1e-3)
+    assert point["Hydraulics.rop"] == pytest.approx(rop, rel=1e-3)
     assert point["Drillstring.flow_rate"] == point["Hydraulics.pump_flow_rate"]
 
 
@@ -53,3 +67,14 @@ def test_the_differential_pressure_rises_with_the_wob_and_reaches_the_standpipe(
     standpipe = high["standpipe_pressure"] - low["standpipe_pressure"]
     assert standpipe == pytest.approx(rise, rel=0.02)
     assert high["bit_flow_rate"] == pytest.approx(0.025, rel=1e-3)
+
+
+def test_the_ssp_runs_in_fmpy_as_in_the_master_loop():
+    """rig_mud.ssp through fmpy.ssp at its operating point: the same standpipe pressure, motor
+    pressure and bit speed as the package's master loop after 0.5 s (the engines differ only in
+    how they start the connected inputs)."""
+    recorded = {k: v for k, v in mud.SIGNALS.items() if k in RECORDED}
+    ssp = rig.run_fmpy(0.5, 0.01, ssp=mud.MUD_SSP, signals=recorded)
+    loop = mud.run({}, 0.5, 0.01)
+    for name in recorded:
+        assert ssp[name][-1] == pytest.approx(loop[name][-1], rel=1e-3), name

@@ -91,7 +91,7 @@ def test_a_bad_start_value_is_refused(command, kind, fmu_path):
 
 def test_an_unknown_axis_names_the_nearest(fmu_path):
     p = drillstring("sweep", "--fmu", fmu_path, "--horizon", 1, "--axis", "wob_setpont=1,2")
-    refused(p, "--axis", "'wob_setpont' is not a variable", "did you mean wob_setpoint?")
+    refused(p, "--axis", "'wob_setpont' is not a variable", "did you mean wob_setpoint or")
 
 
 def test_an_axis_value_outside_its_range_is_refused(fmu_path):

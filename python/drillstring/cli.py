@@ -170,7 +170,7 @@ COMMANDS = {
              ("--master", dict(type=one_of(["libcosim", "fmpy", "ecos"]), default="libcosim", help="libcosim, fmpy or ecos (default: %(default)s)")),
              ("--controllers", dict(type=names_of(CONTROLLERS), default=CONTROLLERS, help="comma-separated, of " + ", ".join(CONTROLLERS) + " (default: all)")),
              ("--figure", dict(help="also save the figure here (e.g. docs/figures/rig.png)")),
-             ("--mud", dict(action="store_true", help="the rig with mud (rig/rig_mud.ssp, docs/hydraulics.md): the motor well with Hydraulics.fmu, pumps staged up, then a WOB step; OUT/mud_rig.csv, OUT/mud_rig.png")),
+             ("--mud", dict(nargs="?", const="motor.json", metavar="SCENARIO", help="the rig with mud (rig/rig_mud.ssp, docs/hydraulics.md) on a scenario with a mud motor (default: the shipped motor.json): pumps staged up to the motor's rated flow, then a WOB step; OUT/mud_rig.csv, OUT/mud_rig.png")),
              table_format("csv")]),
     "soak": ("soak", "a long run or instantiate/free cycles, memory sampled",
              "Soak: one long run in one instance (the short test string by default), or --cycles "
@@ -320,7 +320,7 @@ def check_sweep(args, model):
 
 
 def check_rig(args, model):
-    from .mud import HYDRAULICS, MUD_SSP
+    from .mud import HYDRAULICS, MUD_SSP, rated_flow
     from .rig import OSP, SSP, TOPDRIVE
 
     within_horizon(args, "step", args.step)
@@ -331,6 +331,8 @@ def check_rig(args, model):
     for path in (TOPDRIVE, SSP, OSP) + ((HYDRAULICS, MUD_SSP) if args.mud else ()):
         if not path.exists():
             raise BadInput(f"no {path} (build it: cargo run --release -p fmu)")
+    if args.mud:
+        rated_flow(args.mud)
 
 
 def check_soak(args, model):

@@ -1,13 +1,14 @@
 """`drillstring rig --mud`: the rig with mud (docs/hydraulics.md, "The mud rig"). TopDrive.fmu
 turns the motor well's string, and Hydraulics.fmu pumps the mud through it: its bit flow turns
 the mud motor, and the motor's differential pressure adds to the standpipe pressure. The run
-stages the pumps up from 1000 L/min to the rig's 3400 L/min while drilling, then steps the WOB
-setpoint up, and plots standpipe pressure, ECD, the motor's Δp and the bit speed.
+stages the pumps up from half the motor's rated flow to all of it while drilling, then steps the
+WOB setpoint up, and plots standpipe pressure, ECD, the motor's Δp and the bit speed.
 
 rig/rig_mud.ssp holds the operating point and the connections. This module runs them in the
 rig module's own master loop, because an SSP cannot change an input over time.
 """
 
+import json
 import pathlib
 import time
 
@@ -15,6 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import rig, tables
+from .errors import BadInput
 from .fmu import Model
 from .signal import KN, RPM
 
@@ -80,24 +82,62 @@ def staged(low, high, ramp, wob_step):
     return schedule
 
 
+def rated_flow(scenario):
+    """The motor's rated flow (m³/s) in a scenario file (a path, or a name in the resources)."""
+    path = pathlib.Path(scenario)
+    if not path.exists():
+        path = rig.ROOT / "resources" / scenario
+    if not path.exists():
+        raise BadInput(f"--mud {scenario}: no such file (here or in resources/)")
+    sections = json.loads(path.read_text())["string"]
+    motors = [s["motor"] for s in sections[-2:] if "motor" in s]
+    if not motors:
+        raise BadInput(f"{scenario}: no mud motor above the bit (string[i].motor)")
+    return motors[0]["rated_flow"]
+
+
+def steady_point(values):
+    """The start values that make the rig start steady at `values`: the drive's torque and the
+    circuit's motor pressure and ROP at the string's steady start."""
+    own = {k.split(".")[1]: v for k, v in values.items() if k.startswith("Drillstring.")}
+    model = Model(rig.DRILLSTRING)
+    inst = model.instance("steady")
+    try:
+        inst.start(own)
+        torque, dp, rop = inst.get("surface_torque", "motor_differential_pressure", "rop")
+    finally:
+        inst.free()
+        model.close()
+    return {
+        "TopDrive.surface_torque": torque,
+        "Hydraulics.motor_differential_pressure": dp,
+        "Hydraulics.rop": rop,
+    }
+
+
 def main(a):
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    _, point = rig.operating_point(MUD_SSP)
-    high = point["Hydraulics.pump_flow_rate"]
-    low = 1000.0 / LPM
-    wob = 140e3
+    high = rated_flow(a.mud)
+    low, wob = high / 2, 70e3
     stop = max(a.horizon, 30.0)
-    ramp, wob_at = (5.0, 25.0), stop / 2
+    ramp, wob_at = (5.0, 15.0), stop * 4 / 9
     print(
-        f"mud rig: pumps staged {low * LPM:.0f} → {high * LPM:.0f} L/min over {ramp[0]:g}–"
-        f"{ramp[1]:g} s, WOB setpoint 100 → {wob * KN:g} kN at {wob_at:g} s, {stop:g} s, step "
-        f"{a.step:g} s",
+        f"mud rig, {a.mud}: pumps staged {low * LPM:.0f} → {high * LPM:.0f} L/min over "
+        f"{ramp[0]:g}–{ramp[1]:g} s, WOB setpoint 100 → {wob * KN:g} kN at {wob_at:g} s, "
+        f"{stop:g} s, step {a.step:g} s (the rig's 60 rpm; --rpm is not used)",
         flush=True,
     )
     t0 = time.time()
     # The string and the circuit start steady together at the low flow.
-    start = {"Hydraulics.pump_flow_rate": low, "Drillstring.flow_rate": low}
+    start = {
+        "Drillstring.config_file": a.mud,
+        "Hydraulics.config_file": a.mud,
+        "Hydraulics.pump_flow_rate": low,
+        "Drillstring.flow_rate": low,
+    }
+    _, point = rig.operating_point(MUD_SSP)
+    start.update(steady_point({**point, **start}))
     r = run(start, stop, a.step, staged(low, high, ramp, (wob_at, wob)), label="mud rig")
     print(f"  {time.time() - t0:.0f} s wall", flush=True)
     for t in (ramp[0], ramp[1], wob_at, stop):
@@ -109,7 +149,7 @@ def main(a):
             f"{r['bit_angular_velocity'][k] * RPM:5.1f} rpm, WOB {r['weight_on_bit'][k] * KN:5.1f} kN"
         )
     path = tables.write(out / "mud_rig", r, units(), fmt=a.format)
-    plot(r, out / "mud_rig.png", a.figure, (ramp, wob_at, wob))
+    plot(r, out / "mud_rig.png", a.figure, (ramp, wob_at, wob), pathlib.Path(a.mud).name)
     print(f"wrote {path}, {out / 'mud_rig.png'}")
     return 0
 
@@ -127,16 +167,17 @@ def units():
     return out
 
 
-def plot(r, path, extra, events):
-    """Standpipe pressure, ECD, motor Δp and bit speed over the run."""
+def plot(r, path, extra, events, scenario):
+    """Standpipe pressure, ECD, motor Δp, bit speed and WOB over the run."""
     (t0, t1), tw, wob = events
-    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    fig, axes = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
     t = r["time"]
     panels = [
         (r["standpipe_pressure"] * MPA, "standpipe pressure (MPa)"),
         (r["ecd"], "ECD (kg/m³)"),
         (r["motor_differential_pressure"] * MPA, "motor Δp (MPa)"),
         (r["bit_angular_velocity"] * RPM, "bit speed (rpm)"),
+        (r["weight_on_bit"] * KN, "WOB (kN)"),
     ]
     for ax, (y, label) in zip(axes, panels):
         ax.plot(t, y, lw=0.8)
@@ -146,7 +187,7 @@ def plot(r, path, extra, events):
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time (s)")
     axes[0].set_title(
-        f"The mud rig (motor well, 60 rpm): pumps staged up (grey), WOB setpoint to "
+        f"The mud rig ({scenario}, 60 rpm): pumps staged up (grey), WOB setpoint to "
         f"{wob * KN:g} kN (dotted)"
     )
     fig.tight_layout()

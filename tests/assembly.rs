@@ -4,7 +4,7 @@
 
 mod common;
 use common::*;
-use drillstring::solver::{Dynamics, Tangent, solve_statics};
+use drillstring::solver::{Dynamics, solve_statics};
 use drillstring::string::{DrillString, FIRST_FREE, Material, MeshRule};
 use drillstring::system::{Model, StringParams};
 use drillstring::well::{Station, Vec3, WellPath};
@@ -74,14 +74,7 @@ fn assembled_iteration_matrix_matches_finite_differences() {
             &a,
             &mut i,
             &mut f,
-            Some(Tangent {
-                values: &mut values,
-                c_acc: scales[0],
-                c_vel: scales[1],
-                c_pos: scales[2],
-                w,
-                elements: true,
-            }),
+            Some(tangent(&mut values, scales, w)),
         );
         let dense = dense(&pattern, &values);
         let (mut worst, mut scale) = (0.0_f64, 0.0_f64);

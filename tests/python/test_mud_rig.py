@@ -6,7 +6,6 @@ import pytest
 
 from conftest import DATA
 from drillstring import mud, rig
-from drillstring.fmu import Model
 
 SHORT_MOTOR = DATA / "short_motor.json"
 # The connectors rig_mud.ssp records (fmpy.ssp reads connectors only).
@@ -18,18 +17,13 @@ def test_the_operating_point_starts_every_fmu_steady():
     """The drive's torque and the circuit's motor pressure and ROP start at the string's steady
     values (1e-3), the string's flow at the pump's."""
     _, point = rig.operating_point(mud.MUD_SSP)
-    values = {k.split(".")[1]: v for k, v in point.items() if k.startswith("Drillstring.")}
-    model = Model(rig.DRILLSTRING)
-    inst = model.instance("steady")
-    try:
-        inst.start(values)
-        torque, dp, rop = inst.get("surface_torque", "motor_differential_pressure", "rop")
-    finally:
-        inst.free()
-        model.close()
-    assert point["TopDrive.surface_torque"] == pytest.approx(torque, rel=1e-3)
-    assert point["Hydraulics.motor_differential_pressure"] == pytest.approx(dp, rel=1e-3)
-    assert point["Hydraulics.rop"] == pytest.approx(rop, rel=1e-3)
+    steady = mud.steady_point(point)
+    for name in (
+        "TopDrive.surface_torque",
+        "Hydraulics.motor_differential_pressure",
+        "Hydraulics.rop",
+    ):
+        assert point[name] == pytest.approx(steady[name], rel=1e-3), name
     assert point["Drillstring.flow_rate"] == point["Hydraulics.pump_flow_rate"]
 
 

@@ -18,9 +18,10 @@
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
 //! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
-//! element and contact forces) at fixed 0.1 ms. `--before` adds the previous round, in the same
-//! run: the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate
-//! down to h_max/4096); its statistics are compared with this round's reference. `--stick` adds
+//! element and contact forces) at fixed 0.1 ms. `--before` adds the previous rounds, in the same
+//! run: the step control without the first grown step's allowance (`first_grown_ratio` 1), and
+//! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
+//! to h_max/4096); their statistics are compared with this round's reference. `--stick` adds
 //! the step control under the stick law (`friction.law = "stick"`), whose deviation from the tanh
 //! reference is a difference of laws.
 
@@ -39,6 +40,8 @@ struct Setting {
     tolerance: Option<f64>,
     mesh: Option<MeshEntry>,
     error_level: Option<u32>,
+    /// `HhtParams::first_grown_ratio` (None: the default).
+    first_grown_ratio: Option<f64>,
     reference_kernels: bool,
     /// The friction law (`--stick` adds the step control under the stick law).
     friction: FrictionLaw,
@@ -171,6 +174,7 @@ fn main() {
             tolerance: Some(0.0),
             mesh: None,
             error_level: None,
+            first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
         });
@@ -181,6 +185,7 @@ fn main() {
         tolerance: Some(0.0),
         mesh: None,
         error_level: None,
+        first_grown_ratio: None,
         reference_kernels: false,
         friction: FrictionLaw::Tanh,
     });
@@ -190,6 +195,7 @@ fn main() {
         tolerance: number("--tolerance"),
         mesh: None,
         error_level: None,
+        first_grown_ratio: None,
         reference_kernels: false,
         friction: FrictionLaw::Tanh,
     });
@@ -200,6 +206,7 @@ fn main() {
             tolerance: Some(0.0),
             mesh: None,
             error_level: None,
+            first_grown_ratio: None,
             reference_kernels: true,
             friction: FrictionLaw::Tanh,
         });
@@ -213,19 +220,32 @@ fn main() {
             tolerance: number("--tolerance"),
             mesh: None,
             error_level: None,
+            first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Stick,
         });
     }
     if flag("--before") {
-        // The previous round in the same run: its mesh at fixed 0.1 ms and with its step
-        // control (the error estimate down to h_max/4096).
+        // The previous rounds in the same run: the step control without the first grown step's
+        // allowance, and the 47.5 m mesh at fixed 0.1 ms and with its step control (the error
+        // estimate down to h_max/4096).
+        settings.push(Setting {
+            label: "before: no allowance",
+            internal_step: None,
+            tolerance: None,
+            mesh: None,
+            error_level: None,
+            first_grown_ratio: Some(1.0),
+            reference_kernels: false,
+            friction: FrictionLaw::Tanh,
+        });
         settings.push(Setting {
             label: "before: 47.5 m, fixed 0.1 ms",
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
             mesh: Some(BEFORE_MESH),
             error_level: None,
+            first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
         });
@@ -235,6 +255,7 @@ fn main() {
             tolerance: None,
             mesh: Some(BEFORE_MESH),
             error_level: Some(12),
+            first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
         });
@@ -268,6 +289,7 @@ fn main() {
                         step_tolerance: tol,
                         mesh: s.mesh.or(mesh),
                         error_level: s.error_level,
+                        first_grown_ratio: s.first_grown_ratio,
                         reference_kernels: s.reference_kernels,
                         friction: s.friction,
                     },

@@ -108,6 +108,7 @@ fn main() {
                     step_tolerance: tol,
                     mesh: *m,
                     error_level: value("--error-level").map(|v| v.parse().expect("--error-level")),
+                    first_grown_ratio: None,
                     reference_kernels: false,
                 },
             );

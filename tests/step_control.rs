@@ -155,3 +155,64 @@ fn restore_with_error_control_repeats_the_run_bit_for_bit() {
     assert_eq!(format!("{first:?}"), format!("{again:?}"));
     assert!(first.iter().any(|o| o.steps_taken > 0.0));
 }
+
+/// The step control's estimate h |γ − ½| |q̈_{n+1} − q̈_n| of fixed steps of h, largest over the
+/// free coordinates and the steps from t0 to t1, over the tolerance (docs/numerics.md).
+fn fixed_step_error_ratio(sc: &Scenario, inputs: &Inputs, h: f64, t0: f64, t1: f64) -> f64 {
+    let mut fixed = sc.clone();
+    fixed.solver.internal_step = h;
+    fixed.solver.step_tolerance = 0.0;
+    let mut sim = Simulation::from_scenario(&fixed, inputs).unwrap();
+    let ff = drillstring::solver::Dynamics::first_free(sim.model());
+    let gamma = sim.hht().params.gamma;
+    let mut prev = sim.hht().a().to_vec();
+    let mut largest: f64 = 0.0;
+    while sim.time() < t1 - 1e-9 {
+        sim.step(h).unwrap();
+        let a = sim.hht().a();
+        if sim.time() > t0 {
+            let jump = a[ff..]
+                .iter()
+                .zip(&prev[ff..])
+                .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+            largest = largest.max(h * (gamma - 0.5).abs() * jump);
+        }
+        prev.copy_from_slice(a);
+    }
+    largest / sc.solver.step_tolerance
+}
+
+/// Where fixed steps of the largest size keep the error estimate within half the tolerance,
+/// the step control runs at that size once the start's transient has died out. Smooth Case II
+/// (the paper's well on the default mesh, 60 rpm, 100 kN): before, each growth to 1 ms was
+/// refused on its first step, whose estimate still holds the accelerations the 0.5 ms steps
+/// left above the 1 ms steps' reach, and every refusal doubled the wait for the next growth,
+/// so the run stayed at 0.5 ms (docs/numerics.md, "Step control").
+#[test]
+fn the_step_grows_to_the_largest_where_its_error_allows() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let sc = Scenario::from_file(&root.join("resources/case2.json")).unwrap();
+    let inputs = Inputs::default();
+    let h_max = sc.solver.internal_step;
+    let (t0, t1) = (5.0, 10.0);
+    let ratio = fixed_step_error_ratio(&sc, &inputs, h_max, t0, t1);
+    let mut sim = Simulation::from_scenario(&sc, &inputs).unwrap();
+    let steps_to = |sim: &mut Simulation, t: f64| {
+        while sim.time() < t - 1e-9 {
+            sim.step(1e-3).unwrap();
+        }
+        sim.hht().steps_taken()
+    };
+    let before = steps_to(&mut sim, t0);
+    let steps = steps_to(&mut sim, t1) - before;
+    let largest = ((t1 - t0) / h_max).round() as u64;
+    eprintln!(
+        "fixed {h_max} s steps: largest error ratio {ratio:.3} over {t0}–{t1} s; \
+         the step control took {steps} steps there ({largest} at {h_max} s)"
+    );
+    assert!(
+        ratio < 0.5,
+        "the premise: fixed steps within half the tolerance"
+    );
+    assert!(steps <= largest + largest / 50, "{steps} steps");
+}

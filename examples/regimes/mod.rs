@@ -208,6 +208,8 @@ pub struct Settings {
     pub mesh: Option<MeshEntry>,
     /// `HhtParams::error_level`.
     pub error_level: Option<u32>,
+    /// `HhtParams::first_grown_ratio`.
+    pub first_grown_ratio: Option<f64>,
     /// The reference kernels.
     pub reference_kernels: bool,
     /// The wall's and the bit's friction law (`friction.law`).
@@ -221,6 +223,7 @@ pub fn run(r: &Regime, s: &Settings) -> Trace {
         step_tolerance,
         mesh,
         error_level,
+        first_grown_ratio,
         reference_kernels,
         friction,
     } = *s;
@@ -233,11 +236,10 @@ pub fn run(r: &Regime, s: &Settings) -> Trace {
     }
     let clock = Instant::now();
     let mut sim = Simulation::from_scenario(&sc, &r.inputs).expect("steady start");
-    if let Some(level) = error_level {
-        let mut p = sim.hht().params;
-        p.error_level = level;
-        sim.set_hht_params(p);
-    }
+    let mut p = sim.hht().params;
+    p.error_level = error_level.unwrap_or(p.error_level);
+    p.first_grown_ratio = first_grown_ratio.unwrap_or(p.first_grown_ratio);
+    sim.set_hht_params(p);
     let mut drive = r.drive.map(|c| {
         let tuning = drillstring_tuning(c);
         TopDrive::steady(

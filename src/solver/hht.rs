@@ -46,6 +46,9 @@ pub struct HhtParams {
     pub step_tolerance: f64,
     /// Deepest level the error estimate asks for, h_max/2^level (4 by default: h_max/16; up to 12).
     pub error_level: u32,
+    /// The error ratio the first step after a growth may have (1.25 by default; 1: as any other
+    /// step).
+    pub first_grown_ratio: f64,
 }
 
 impl HhtParams {
@@ -61,6 +64,7 @@ impl HhtParams {
             max_halvings: 5,
             step_tolerance: 0.0,
             error_level: ERROR_LEVEL,
+            first_grown_ratio: FIRST_GROWN_RATIO,
         }
     }
 }
@@ -84,6 +88,9 @@ const CALM_STEPS: u32 = 8;
 /// Doubling the step multiplies the error estimate by 4 (it is second order in h); a step grows
 /// only if 4 times its error ratio is below this margin.
 const GROWTH_MARGIN: f64 = 0.5;
+/// The first step after a growth may have this error ratio (smooth Case II's first steps at
+/// 1 ms after 0.5 ms: 1.00–1.05; docs/numerics.md, "Step control").
+const FIRST_GROWN_RATIO: f64 = 1.25;
 /// Largest backoff: a growth that failed this often waits 8 · 2^10 steps before the next try.
 const MAX_BACKOFF: u32 = 10;
 
@@ -111,7 +118,6 @@ impl StepMemory {
     fn accept(&mut self, ratio: f64, error_level: u32) {
         let needed = CALM_STEPS << self.backoff;
         if self.grown && self.calm + 1 >= CALM_STEPS {
-            // The grown level held: forget one failed growth.
             self.grown = false;
             self.backoff = self.backoff.saturating_sub(1);
         }
@@ -124,6 +130,18 @@ impl StepMemory {
             }
         } else {
             self.calm = 0;
+        }
+    }
+
+    /// The error ratio a step of the level may have: a quarter above the tolerance for the first
+    /// step after a growth, whose estimate also holds the accelerations the shorter steps carried
+    /// above the longer step's reach, which its numerical dissipation takes out at once
+    /// (docs/numerics.md, "Step control").
+    fn allowed_ratio(&self, first_grown: f64) -> f64 {
+        if self.grown && self.calm == 0 {
+            first_grown
+        } else {
+            1.0
         }
     }
 
@@ -482,7 +500,10 @@ impl Hht {
             let solved = self.solve(model, h).map(|()| self.error_ratio(h));
             let mut c = self.control;
             match solved {
-                Ok(ratio) if ratio <= 1.0 || c.level >= self.params.error_level.min(MAX_LEVEL) => {
+                Ok(ratio)
+                    if ratio <= c.allowed_ratio(self.params.first_grown_ratio)
+                        || c.level >= self.params.error_level.min(MAX_LEVEL) =>
+                {
                     if h >= level_h * (1.0 - 1e-6) {
                         c.accept(ratio, self.params.error_level);
                     }

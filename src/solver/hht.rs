@@ -118,6 +118,7 @@ impl StepMemory {
     fn accept(&mut self, ratio: f64, error_level: u32) {
         let needed = CALM_STEPS << self.backoff;
         if self.grown && self.calm + 1 >= CALM_STEPS {
+            // The grown level held: forget one failed growth.
             self.grown = false;
             self.backoff = self.backoff.saturating_sub(1);
         }
@@ -133,8 +134,8 @@ impl StepMemory {
         }
     }
 
-    /// The error ratio a step of the level may have: a quarter above the tolerance for the first
-    /// step after a growth, whose estimate also holds the accelerations the shorter steps carried
+    /// The error ratio a step of the level may have: `first_grown` (1.25 by default) for the
+    /// first step after a growth, whose estimate also holds the accelerations the shorter steps carried
     /// above the longer step's reach, which its numerical dissipation takes out at once
     /// (docs/numerics.md, "Step control").
     fn allowed_ratio(&self, first_grown: f64) -> f64 {

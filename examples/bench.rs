@@ -10,14 +10,14 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--compare] [--before] [--stick] [--startup-only]
+//!     [--comm S] [--compare] [--before] [--stick] [--startup-only]
 //!
 //! First printed: the start-up of the default scenario (resources/default_scenario.json at the
 //! FMI inputs' start values), wall seconds from `Simulation::from_scenario` to the first step,
 //! the best of three; `--startup-only` stops there.
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
-//! override the step control's. `--compare` adds the unoptimised reference kernels (dual-number
+//! override the step control's, `--comm` every regime's communication step. `--compare` adds the unoptimised reference kernels (dual-number
 //! element and contact forces) at fixed 0.1 ms. `--before` adds the previous rounds, in the same
 //! run: the step control without the first grown step's allowance (`first_grown_ratio` 1), and
 //! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
@@ -266,10 +266,12 @@ fn main() {
         || vec![None],
         |v| v.split(',').map(regimes::parse_mesh).collect(),
     );
-    for (r, mesh) in regimes::all(scale)
+    let comm = number("--comm");
+    for (mut r, mesh) in regimes::all(scale)
         .into_iter()
         .flat_map(|r| meshes.iter().map(move |m| (r.clone(), *m)))
     {
+        r.comm = comm.unwrap_or(r.comm);
         let wanted = chosen
             .as_ref()
             .map_or(r.bench, |c| c.iter().any(|n| n == r.name));

@@ -5,6 +5,7 @@
 //! factorization and the solves are dense loops without index loads.
 
 use super::SparsePattern;
+use super::linear::dot;
 
 /// Widest band handled here (kl + ku); a wider pattern goes to the general sparse LU.
 pub const MAX_BANDWIDTH: usize = 64;
@@ -146,7 +147,7 @@ impl BandLu {
         for i in (0..n).rev() {
             let first = self.at(i, i);
             let row = &self.band[first..first + self.upper_len[i]];
-            let sum: f64 = row[1..].iter().zip(&rhs[i + 1..]).map(|(a, x)| a * x).sum();
+            let sum = dot(&row[1..], &rhs[i + 1..i + row.len()]);
             rhs[i] = (rhs[i] - sum) / row[0];
         }
     }

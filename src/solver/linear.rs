@@ -79,7 +79,7 @@ impl ColumnRuns {
 }
 
 /// a·b in four independent sums, so that the additions do not wait on each other.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     for (u, v) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         for j in 0..4 {

@@ -245,6 +245,7 @@ impl Element {
     /// elastic force Q_e = ∂U_e/∂q (Eq. 12) to `fe`, in closed form, the Gauss points in lanes
     /// sharing the slope's geometry. With q̇ = q̈ = 0, `fe` alone is the elastic force; with
     /// any rates `fi` alone is the inertia force. The dual-number forces are the reference.
+    #[inline(always)]
     pub fn add_forces(
         &self,
         q: &ElementVector,

@@ -28,31 +28,14 @@ impl Model {
         for ((f, w), l) in forces.iter_mut().zip(&self.weight).zip(&self.nodal_loads) {
             *f = -scale * (w + l);
         }
-        let s = &self.string;
-        for (e, el) in s.elements.iter().enumerate() {
-            let (qe, ve, ae) = (s.gather(e, q), s.gather(e, v), s.gather(e, a));
-            let mut fi = [0.0; ELEMENT_DOFS];
-            let mut fe = [0.0; ELEMENT_DOFS];
-            let c = &self.damping[e];
-            if let Some(t) = tangent.as_mut().filter(|t| t.elements) {
-                let mut k = ElementMatrix::zeros();
-                el.add_inertia_tangent(&qe, &ve, &ae, [t.c_acc, t.c_vel, t.c_pos], &mut fi, &mut k);
-                el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);
-                k += c * (t.w * t.c_vel);
-                s.scatter_matrix(e, &k, t.values);
-            } else if DUAL {
-                el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
-                el.add_elastic_force_dual(&qe, &mut fe);
-            } else {
-                el.add_forces(&qe, &ve, &ae, &mut fi, &mut fe);
-            }
-            let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
-            for (f, d) in fe.iter_mut().zip(damping.iter()) {
-                *f += d;
-            }
-            s.scatter(e, &fi, inertia);
-            s.scatter(e, &fe, forces);
-        }
+        pulp::Arch::new().dispatch(ElementLoads::<DUAL> {
+            string: &self.string,
+            damping: &self.damping,
+            rates: [q, v, a],
+            inertia,
+            forces,
+            tangent: tangent.as_mut(),
+        });
         if let Some(imbalance) = self.imbalance.as_ref().filter(|_| !self.steady_bit_load) {
             let jac = tangent
                 .as_mut()
@@ -422,6 +405,55 @@ fn add_moment(
             if let Some(p) = pattern.position(base + i - FIRST_FREE, base + j - FIRST_FREE) {
                 t.values[p] -= t.w * t.c_pos * dq[(i, j)];
             }
+        }
+    }
+}
+
+/// The elements' inertia, elastic and damping forces (and their tangent if asked), added into
+/// the global vectors; a `pulp` operation, so that the closed-form kernels, written on `F4`
+/// lanes, run in one 256-bit instruction per lane operation where the CPU has AVX2 (measured:
+/// 1.2 times the steps per second of the baseline x86-64 build on the default mesh,
+/// docs/numerics.md) and in two SSE2 ones elsewhere, with the same results to the bit: lane
+/// operations are IEEE operations, and the compiler fuses none of them.
+struct ElementLoads<'a, 't, const DUAL: bool> {
+    string: &'a DrillString,
+    damping: &'a [ElementMatrix],
+    rates: [&'a [f64]; 3],
+    inertia: &'a mut [f64],
+    forces: &'a mut [f64],
+    tangent: Option<&'a mut Tangent<'t>>,
+}
+
+impl<const DUAL: bool> pulp::WithSimd for ElementLoads<'_, '_, DUAL> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let s = self.string;
+        let [q, v, a] = self.rates;
+        let mut tangent = self.tangent.filter(|t| t.elements);
+        for (e, el) in s.elements.iter().enumerate() {
+            let (qe, ve, ae) = (s.gather(e, q), s.gather(e, v), s.gather(e, a));
+            let mut fi = [0.0; ELEMENT_DOFS];
+            let mut fe = [0.0; ELEMENT_DOFS];
+            let c = &self.damping[e];
+            if let Some(t) = tangent.as_mut() {
+                let mut k = ElementMatrix::zeros();
+                el.add_inertia_tangent(&qe, &ve, &ae, [t.c_acc, t.c_vel, t.c_pos], &mut fi, &mut k);
+                el.add_elastic_tangent(&qe, t.w * t.c_pos, &mut fe, &mut k);
+                k += c * (t.w * t.c_vel);
+                s.scatter_matrix(e, &k, t.values);
+            } else if DUAL {
+                el.add_inertia_force_dual(&qe, &ve, &ae, &mut fi);
+                el.add_elastic_force_dual(&qe, &mut fe);
+            } else {
+                el.add_forces(&qe, &ve, &ae, &mut fi, &mut fe);
+            }
+            let damping = c * nalgebra::SVector::<f64, ELEMENT_DOFS>::from(ve);
+            for (f, d) in fe.iter_mut().zip(damping.iter()) {
+                *f += d;
+            }
+            s.scatter(e, &fi, self.inertia);
+            s.scatter(e, &fe, self.forces);
         }
     }
 }

@@ -10,14 +10,15 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--comm S] [--compare] [--before] [--stick] [--startup-only]
+//!     [--comm S] [--error-level K] [--compare] [--before] [--stick] [--startup-only]
 //!
 //! First printed: the start-up of the default scenario (resources/default_scenario.json at the
 //! FMI inputs' start values), wall seconds from `Simulation::from_scenario` to the first step,
 //! the best of three; `--startup-only` stops there.
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
-//! override the step control's, `--comm` every regime's communication step. `--compare` adds the unoptimised reference kernels (dual-number
+//! override the step control's, `--error-level` its floor (h_max/2^K for the error
+//! estimate, `HhtParams::error_level`), `--comm` every regime's communication step. `--compare` adds the unoptimised reference kernels (dual-number
 //! element and contact forces) at fixed 0.1 ms. `--before` adds the previous rounds, in the same
 //! run: the step control without the first grown step's allowance (`first_grown_ratio` 1), and
 //! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
@@ -194,7 +195,7 @@ fn main() {
         internal_step: number("--max-step"),
         tolerance: number("--tolerance"),
         mesh: None,
-        error_level: None,
+        error_level: number("--error-level").map(|l| l as u32),
         first_grown_ratio: None,
         reference_kernels: false,
         friction: FrictionLaw::Tanh,

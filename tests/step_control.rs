@@ -90,8 +90,8 @@ fn error_control_agrees_with_fine_fixed_steps() {
     assert!(na * 5 < nb);
 }
 
-/// Communication steps that are not multiples of the internal step end exactly where asked, and
-/// the last internal step of each takes the remainder.
+/// Communication steps that are not multiples of the internal step end exactly where asked, in
+/// equal internal steps no longer than the level's.
 #[test]
 fn communication_points_are_hit_exactly() {
     let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
@@ -100,11 +100,37 @@ fn communication_points_are_hit_exactly() {
         let (t, steps) = (sim.time(), sim.hht().steps_taken());
         sim.step(h).unwrap();
         assert_eq!(sim.time(), t + h);
-        // Three whole steps of 1 ms and the remaining 0.7 ms, while the level stays at 1 ms.
+        // Four steps of 0.925 ms while the level stays at 1 ms.
         if sim.hht().next_step(1e-3) == 1e-3 {
             assert_eq!(sim.hht().steps_taken() - steps, 4);
         }
     }
+}
+
+/// A communication step that is no multiple of the level's step (2.2 ms at the short string's
+/// 0.5 ms) is split into equal steps, whose matrix serves every interval: over 1 s of drilling
+/// the controller factors no more often than with 2 ms communication steps (plus two), where a
+/// remainder step would change the matrix twice per interval (900 factorizations a second).
+#[test]
+fn an_uneven_communication_step_keeps_its_factorization() {
+    let factorizations = |dt: f64| {
+        let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
+        run(&mut sim, 1.0, dt, |_| DRILLING);
+        let st = sim.hht().stats;
+        eprintln!(
+            "{dt} s: {} steps, {} factorizations",
+            st.steps, st.factorizations
+        );
+        (st.steps, st.factorizations)
+    };
+    let (even_steps, even) = factorizations(2e-3);
+    let (uneven_steps, uneven) = factorizations(2.2e-3);
+    assert!(uneven <= even + 2, "{uneven} against {even}");
+    // Equal steps of 0.44 ms: 0.5/0.44 of the even run's steps, within a fifth.
+    assert!(
+        uneven_steps as f64 <= 1.2 * even_steps as f64,
+        "{uneven_steps} against {even_steps}"
+    );
 }
 
 /// The step shrinks where the bit lands on bottom: before the lift the controller runs at the

@@ -152,7 +152,7 @@ COMMANDS = {
                   ("--matrix-horizon", dict(type=SECONDS, help="horizon of the options and the further realizations (s; default: --horizon)")),
                   ("--realization-horizon", dict(type=SECONDS, help="horizon of the further realizations (s; default: --matrix-horizon)")),
                   ("--best", dict(metavar="OPTION", help="the option that reproduces most of the paper's findings (one of docs/paper_cases.md's options): run its realizations and put it beside the default")),
-                  ("--only", dict(nargs="+", metavar="KEY", help="run only these run keys (CASE_OPTION_rK), then report on all found"))]),
+                  ("--only", dict(nargs="*", metavar="KEY", help="run only these run keys (CASE_OPTION_rK), then report on all found; with no keys, only report"))]),
     "sweep": ("sweep", "a grid of runs on Dask: stick-slip maps",
               "A grid of runs on Dask: OUT/sweep.parquet (or .csv), OUT/ssi_map.png "
               "(docs/sweeps.md).", None, "out/sweep",

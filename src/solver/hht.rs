@@ -492,12 +492,7 @@ impl Hht {
                 return Ok(());
             }
             let level_h = self.next_step(h_max);
-            // A remainder within round-off of the level's step is that step.
-            let h = if remaining <= level_h * (1.0 + 1e-6) {
-                remaining
-            } else {
-                level_h
-            };
+            let h = equal_step(remaining, level_h);
             let solved = self.solve(model, h).map(|()| self.error_ratio(h));
             let mut c = self.control;
             match solved {
@@ -505,8 +500,13 @@ impl Hht {
                     if ratio <= c.allowed_ratio(self.params.first_grown_ratio)
                         || c.level >= self.params.error_level.min(MAX_LEVEL) =>
                 {
-                    if h >= level_h * (1.0 - 1e-6) {
-                        c.accept(ratio, self.params.error_level);
+                    // A step of the level's equal split counts as one of the level's, its
+                    // estimate (second order in h) scaled to the level's step; a remainder
+                    // shorter than the next level's step does not count.
+                    if h > 0.5 * level_h * (1.0 + 1e-6) {
+                        let split = h < level_h * (1.0 - 1e-6);
+                        let scale = if split { (level_h / h).powi(2) } else { 1.0 };
+                        c.accept(ratio * scale, self.params.error_level);
                     }
                     self.control = c;
                     self.commit(model, h);
@@ -715,5 +715,22 @@ impl Hht {
     fn fail(&mut self) {
         self.stats.failed_steps += 1;
         self.lu_h = f64::NAN;
+    }
+}
+
+/// The next step of a communication interval with `remaining` left at a level of step
+/// `level_h`: the level's step where it divides what remains (to round-off), else what remains
+/// split into equal steps no longer than it. So an interval that is no multiple of the level's
+/// step (2.5 ms at 1 ms) takes equal steps (3 × 0.833 ms) whose one factorization serves every
+/// such interval, instead of a remainder step that changes the matrix twice per interval.
+fn equal_step(remaining: f64, level_h: f64) -> f64 {
+    let ratio = remaining / level_h;
+    let n = (ratio - 1e-6).ceil().max(1.0);
+    if n == 1.0 {
+        remaining
+    } else if (ratio - n).abs() <= 1e-6 * n {
+        level_h
+    } else {
+        remaining / n
     }
 }

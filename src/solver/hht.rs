@@ -461,7 +461,7 @@ impl Hht {
         self.control_snapshot = self.control;
         model.checkpoint();
         let done = if self.params.step_tolerance > 0.0 {
-            self.advance_controlled(model, t_end, h_max)
+            self.advance_controlled(model, t_end, h, h_max)
         } else {
             let n = ((h / h_max) - 1e-9).ceil().max(1.0) as usize;
             (0..n).try_for_each(|_| self.step_halving(model, h / n as f64, 0))
@@ -484,6 +484,7 @@ impl Hht {
         &mut self,
         model: &mut dyn Dynamics,
         t_end: f64,
+        interval: f64,
         h_max: f64,
     ) -> Result<(), StepError> {
         loop {
@@ -492,7 +493,7 @@ impl Hht {
                 return Ok(());
             }
             let level_h = self.next_step(h_max);
-            let h = equal_step(remaining, level_h);
+            let (h, counts) = interval_step(remaining, level_h, interval);
             let solved = self.solve(model, h).map(|()| self.error_ratio(h));
             let mut c = self.control;
             match solved {
@@ -500,12 +501,7 @@ impl Hht {
                     if ratio <= c.allowed_ratio(self.params.first_grown_ratio)
                         || c.level >= self.params.error_level.min(MAX_LEVEL) =>
                 {
-                    // A step of the level's equal split counts as one of the level's, its
-                    // estimate (second order in h) scaled to the level's step; a remainder
-                    // shorter than the next level's step does not count.
-                    if h > 0.5 * level_h * (1.0 + 1e-6) {
-                        let split = h < level_h * (1.0 - 1e-6);
-                        let scale = if split { (level_h / h).powi(2) } else { 1.0 };
+                    if let Some(scale) = counts {
                         c.accept(ratio * scale, self.params.error_level);
                     }
                     self.control = c;
@@ -718,19 +714,28 @@ impl Hht {
     }
 }
 
-/// The next step of a communication interval with `remaining` left at a level of step
-/// `level_h`: the level's step where it divides what remains (to round-off), else what remains
-/// split into equal steps no longer than it. So an interval that is no multiple of the level's
-/// step (2.5 ms at 1 ms) takes equal steps (3 × 0.833 ms) whose one factorization serves every
-/// such interval, instead of a remainder step that changes the matrix twice per interval.
-fn equal_step(remaining: f64, level_h: f64) -> f64 {
-    let ratio = remaining / level_h;
-    let n = (ratio - 1e-6).ceil().max(1.0);
-    if n == 1.0 {
-        remaining
-    } else if (ratio - n).abs() <= 1e-6 * n {
-        level_h
-    } else {
-        remaining / n
+/// The next step of a communication interval of length `interval` with `remaining` left, at a
+/// level of step `level_h`, and whether it counts as one of the level's steps (with the factor
+/// that scales its error estimate, second order in h, to the level's step). Where the level's
+/// step divides the interval (to round-off), the level's steps and, after a level change within
+/// the interval, a remainder that does not count. Else what remains split into equal steps no
+/// longer than the level's: an interval of 2.5 ms at 1 ms takes 3 × 0.833 ms, whose one
+/// factorization serves every such interval, instead of a remainder step that changes the
+/// matrix twice per interval; such a step counts if it is longer than the next level's.
+fn interval_step(remaining: f64, level_h: f64, interval: f64) -> (f64, Option<f64>) {
+    let whole = |r: f64| (r - r.round()).abs() <= 1e-6 * r.round().max(1.0);
+    if whole(interval / level_h) {
+        let h = if remaining <= level_h * (1.0 + 1e-6) {
+            remaining
+        } else {
+            level_h
+        };
+        return (h, (h >= level_h * (1.0 - 1e-6)).then_some(1.0));
     }
+    let n = (remaining / level_h - 1e-6).ceil().max(1.0);
+    let h = remaining / n;
+    (
+        h,
+        (h > 0.5 * level_h * (1.0 + 1e-6)).then(|| (level_h / h).powi(2)),
+    )
 }

@@ -18,8 +18,9 @@
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
 //! override the step control's, `--error-level` its floor (h_max/2^K for the error
-//! estimate, `HhtParams::error_level`), `--comm` every regime's communication step. `--compare` adds the unoptimised reference kernels (dual-number
-//! element and contact forces) at fixed 0.1 ms. `--before` adds the previous rounds, in the same
+//! estimate, `HhtParams::error_level`), `--comm` every regime's communication step.
+//! `--compare` adds the unoptimised reference kernels (dual-number element and contact forces)
+//! at fixed 0.1 ms. `--before` adds the previous rounds, in the same
 //! run: the step control without the first grown step's allowance (`first_grown_ratio` 1), and
 //! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
 //! to h_max/4096); their statistics are compared with this round's reference. `--stick` adds

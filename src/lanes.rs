@@ -2,8 +2,9 @@
 //! once (an element's four Gauss points). The operations are written lane by lane on
 //! `[f64; 4]`; LLVM turns each into packed instructions (two SSE2 ones on the baseline x86-64
 //! the FMU is built for, one AVX2 one where the element loop runs under `pulp`'s dispatch), so
-//! the physics keeps its scalar formulas, in stable Rust and without `unsafe`. (Measured: two lanes, or the lane count as a const generic with loops, compiled to
-//! more instructions; docs/numerics.md.)
+//! the physics keeps its scalar formulas, in stable Rust and without `unsafe`. (Measured: two
+//! lanes, or the lane count as a const generic with loops, compiled to more instructions;
+//! docs/numerics.md.)
 
 #![deny(missing_docs)]
 

@@ -10,18 +10,19 @@
 //!
 //! cargo run --release --example bench [--regimes smooth,stick-slip,ztorque,whirl,bounce]
 //!     [--scale X] [--meshes 47.5,default] [--tolerance TOL] [--max-step S] [--no-reference]
-//!     [--comm S] [--error-level K] [--compare] [--before] [--stick] [--startup-only]
+//!     [--comm S] [--error-floor F] [--compare] [--before] [--stick] [--startup-only]
 //!
 //! First printed: the start-up of the default scenario (resources/default_scenario.json at the
 //! FMI inputs' start values), wall seconds from `Simulation::from_scenario` to the first step,
 //! the best of three; `--startup-only` stops there.
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
-//! override the step control's, `--error-level` its floor (h_max/2^K for the error
-//! estimate, `HhtParams::error_level`), `--comm` every regime's communication step.
+//! override the step control's, `--error-floor` the smallest step the error
+//! estimate asks for (a fraction of h_max, `HhtParams::error_floor`), `--comm` every regime's communication step.
 //! `--compare` adds the unoptimised reference kernels (dual-number element and contact forces)
 //! at fixed 0.1 ms. `--before` adds the previous rounds, in the same
-//! run: the step control without the first grown step's allowance (`first_grown_ratio` 1), and
+//! run: the step control with the error floor at h_max/16 (62.5 µs), without the first grown
+//! step's allowance (`first_grown_ratio` 1), and
 //! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
 //! to h_max/4096); their statistics are compared with this round's reference. `--stick` adds
 //! the step control under the stick law (`friction.law = "stick"`), whose deviation from the tanh
@@ -35,13 +36,13 @@ use drillstring::friction::FrictionLaw;
 use regimes::{Metrics, Regime, Trace};
 
 /// One run's settings: label, internal step and step tolerance (None: the scenario's), mesh
-/// (None: the `--meshes` one) and error level (None: the default).
+/// (None: the `--meshes` one) and error floor (None: the default).
 struct Setting {
     label: &'static str,
     internal_step: Option<f64>,
     tolerance: Option<f64>,
     mesh: Option<MeshEntry>,
-    error_level: Option<u32>,
+    error_floor: Option<f64>,
     /// `HhtParams::first_grown_ratio` (None: the default).
     first_grown_ratio: Option<f64>,
     reference_kernels: bool,
@@ -175,7 +176,7 @@ fn main() {
             internal_step: Some(5e-5),
             tolerance: Some(0.0),
             mesh: None,
-            error_level: None,
+            error_floor: None,
             first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
@@ -186,7 +187,7 @@ fn main() {
         internal_step: Some(1e-4),
         tolerance: Some(0.0),
         mesh: None,
-        error_level: None,
+        error_floor: None,
         first_grown_ratio: None,
         reference_kernels: false,
         friction: FrictionLaw::Tanh,
@@ -196,7 +197,7 @@ fn main() {
         internal_step: number("--max-step"),
         tolerance: number("--tolerance"),
         mesh: None,
-        error_level: number("--error-level").map(|l| l as u32),
+        error_floor: number("--error-floor"),
         first_grown_ratio: None,
         reference_kernels: false,
         friction: FrictionLaw::Tanh,
@@ -207,7 +208,7 @@ fn main() {
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
             mesh: None,
-            error_level: None,
+            error_floor: None,
             first_grown_ratio: None,
             reference_kernels: true,
             friction: FrictionLaw::Tanh,
@@ -221,22 +222,32 @@ fn main() {
             internal_step: number("--max-step"),
             tolerance: number("--tolerance"),
             mesh: None,
-            error_level: None,
+            error_floor: None,
             first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Stick,
         });
     }
     if flag("--before") {
-        // The previous rounds in the same run: the step control without the first grown step's
-        // allowance, and the 47.5 m mesh at fixed 0.1 ms and with its step control (the error
+        // The previous rounds in the same run: the step control with the floor at h_max/16 and
+        // without the first grown step's allowance, and the 47.5 m mesh at fixed 0.1 ms and with its step control (the error
         // estimate down to h_max/4096).
+        settings.push(Setting {
+            label: "before: floor h_max/16",
+            internal_step: None,
+            tolerance: None,
+            mesh: None,
+            error_floor: Some(1.0 / 16.0),
+            first_grown_ratio: None,
+            reference_kernels: false,
+            friction: FrictionLaw::Tanh,
+        });
         settings.push(Setting {
             label: "before: no allowance",
             internal_step: None,
             tolerance: None,
             mesh: None,
-            error_level: None,
+            error_floor: None,
             first_grown_ratio: Some(1.0),
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
@@ -246,7 +257,7 @@ fn main() {
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
             mesh: Some(BEFORE_MESH),
-            error_level: None,
+            error_floor: None,
             first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
@@ -256,7 +267,7 @@ fn main() {
             internal_step: None,
             tolerance: None,
             mesh: Some(BEFORE_MESH),
-            error_level: Some(12),
+            error_floor: Some(1.0 / 4096.0),
             first_grown_ratio: None,
             reference_kernels: false,
             friction: FrictionLaw::Tanh,
@@ -292,7 +303,7 @@ fn main() {
                         internal_step: h,
                         step_tolerance: tol,
                         mesh: s.mesh.or(mesh),
-                        error_level: s.error_level,
+                        error_floor: s.error_floor,
                         first_grown_ratio: s.first_grown_ratio,
                         reference_kernels: s.reference_kernels,
                         friction: s.friction,

@@ -7,7 +7,7 @@
 //!
 //! cargo run --release --example convergence [--regimes stick-slip,ztorque,...] [--scale X]
 //!     [--meshes 47.5,24,12,6,f60:3.14,...] [--step S] [--tolerance T] [--rpm R] [--wob N]
-//!     [--error-level K]
+//!     [--error-floor F]
 //!
 //! A mesh is `L` (equal elements of at most L m per section), `fF:N[:L]` (elements carrying
 //! F Hz near the bit, growing above with return decay N, at most L m, 47.5 by default) or
@@ -107,7 +107,7 @@ fn main() {
                     internal_step: step,
                     step_tolerance: tol,
                     mesh: *m,
-                    error_level: value("--error-level").map(|v| v.parse().expect("--error-level")),
+                    error_floor: value("--error-floor").map(|v| v.parse().expect("--error-floor")),
                     first_grown_ratio: None,
                     reference_kernels: false,
                 },

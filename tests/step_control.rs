@@ -133,9 +133,9 @@ fn an_uneven_communication_step_keeps_its_factorization() {
     );
 }
 
-/// The step shrinks where the bit lands on bottom: before the lift the controller runs at the
-/// largest step, after the landing at an eighth of it or less, and more steps are spent per
-/// second of bouncing than of drilling.
+/// The step shrinks where the bit lands on bottom: after the landing it reaches the error floor
+/// (a tenth of the largest step), at most half the smallest step of the drilling before the
+/// lift, and more steps are spent per second of bouncing than of drilling.
 #[test]
 fn step_shrinks_at_a_contact_impact() {
     let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
@@ -161,10 +161,10 @@ fn step_shrinks_at_a_contact_impact() {
         "smallest step drilling {smallest_before:e} s, after the landing {smallest_after:e} s; {steps_drilling} steps in the first second, {steps_bouncing} in all"
     );
     assert!(
-        smallest_after <= sim.internal_step() / 8.0,
+        (smallest_after - sim.internal_step() / 10.0).abs() < 1e-12,
         "{smallest_after}"
     );
-    assert!(smallest_before >= 4.0 * smallest_after);
+    assert!(smallest_before >= 2.0 * smallest_after);
     assert!(steps_bouncing > 5.0 * steps_drilling as f64);
 }
 

@@ -196,7 +196,7 @@ pub struct Trace {
 }
 
 /// How a regime is run: the solver settings replacing the scenario's, the mesh (None: the
-/// scenario's), the deepest level the error control asks for (None: the default) and whether
+/// scenario's), the smallest step the error control asks for (None: the default) and whether
 /// on the unoptimised dual-number element and contact forces.
 #[derive(Clone, Copy, Debug)]
 pub struct Settings {
@@ -206,8 +206,8 @@ pub struct Settings {
     pub step_tolerance: f64,
     /// The mesh.
     pub mesh: Option<MeshEntry>,
-    /// `HhtParams::error_level`.
-    pub error_level: Option<u32>,
+    /// `HhtParams::error_floor`.
+    pub error_floor: Option<f64>,
     /// `HhtParams::first_grown_ratio`.
     pub first_grown_ratio: Option<f64>,
     /// The reference kernels.
@@ -222,7 +222,7 @@ pub fn run(r: &Regime, s: &Settings) -> Trace {
         internal_step,
         step_tolerance,
         mesh,
-        error_level,
+        error_floor,
         first_grown_ratio,
         reference_kernels,
         friction,
@@ -237,7 +237,7 @@ pub fn run(r: &Regime, s: &Settings) -> Trace {
     let clock = Instant::now();
     let mut sim = Simulation::from_scenario(&sc, &r.inputs).expect("steady start");
     let mut p = sim.hht().params;
-    p.error_level = error_level.unwrap_or(p.error_level);
+    p.error_floor = error_floor.unwrap_or(p.error_floor);
     p.first_grown_ratio = first_grown_ratio.unwrap_or(p.first_grown_ratio);
     sim.set_hht_params(p);
     let mut drive = r.drive.map(|c| {

@@ -17,8 +17,9 @@
 //! rule, i.e. the step's share of HHT's numerical dissipation, which is what separates a
 //! large-step run from a fine one in the torsional and axial modes. (The displacement estimate
 //! of Zienkiewicz & Xie, h² |β − 1/6| Δq̈, let 1 ms steps through at 1.5 % of the bit speed's
-//! range on a short string.) Steps are powers-of-two fractions of h_max so that the factored
-//! matrix changes only when the level does, and communication points fall on step ends.
+//! range on a short string.) Steps are powers-of-two fractions of h_max down to the error floor
+//! (h_max/10), so that the factored matrix changes only when the level does, and communication
+//! points fall on step ends.
 
 use super::{ColumnRuns, Dynamics, SparseLu, StepEnd, Tangent};
 use crate::error::StepError;
@@ -44,8 +45,9 @@ pub struct HhtParams {
     /// Local velocity error tolerance (m/s or rad/s per step) of error-controlled steps;
     /// 0: fixed steps.
     pub step_tolerance: f64,
-    /// Deepest level the error estimate asks for, h_max/2^level (4 by default: h_max/16; up to 12).
-    pub error_level: u32,
+    /// The smallest step the error estimate asks for, as a fraction of h_max (1/10 by default:
+    /// 0.1 ms at the default 1 ms). The levels above it are h_max/2^k.
+    pub error_floor: f64,
     /// The error ratio the first step after a growth may have (1.25 by default; 1: as any other
     /// step).
     pub first_grown_ratio: f64,
@@ -63,8 +65,29 @@ impl HhtParams {
             refactor_rate: 0.25,
             max_halvings: 5,
             step_tolerance: 0.0,
-            error_level: ERROR_LEVEL,
+            error_floor: ERROR_FLOOR,
             first_grown_ratio: FIRST_GROWN_RATIO,
+        }
+    }
+}
+
+impl HhtParams {
+    /// The error estimate's deepest level: the first whose power-of-two step h_max/2^k is at
+    /// most the floor; its step is the floor.
+    pub fn error_level(&self) -> u32 {
+        (0..MAX_LEVEL)
+            .find(|&k| 0.5_f64.powi(k as i32) <= self.error_floor * (1.0 + 1e-9))
+            .unwrap_or(MAX_LEVEL)
+    }
+
+    /// A level's step as a fraction of h_max: 2^−k above the error level, the floor at it, and
+    /// halves of the floor below it (where only Newton's failures lead).
+    pub fn level_fraction(&self, level: u32) -> f64 {
+        let k = self.error_level();
+        if level < k {
+            0.5_f64.powi(level as i32)
+        } else {
+            self.error_floor.min(1.0) * 0.5_f64.powi((level - k) as i32)
         }
     }
 }
@@ -75,18 +98,18 @@ impl Default for HhtParams {
     }
 }
 
-/// Deepest step level: h_max/2^12, for steps whose Newton iteration fails.
+/// Deepest step level, for steps whose Newton iteration fails: the error floor / 2^8.
 const MAX_LEVEL: u32 = 12;
-/// Deepest level the error estimate asks for by default: h_max/16 (62.5 µs at the default 1 ms, finer than
-/// the paper's converged 0.1 ms). A step there is accepted whatever its estimate: at a contact
-/// or the bit's landing the estimate resolves the ringing up to the mesh's cut-off, which no
+/// The smallest step the error estimate asks for by default: h_max/10, the paper's converged
+/// 0.1 ms at the default 1 ms. A step there is accepted whatever its estimate: at a contact or
+/// the bit's landing the estimate resolves the ringing up to the mesh's cut-off, which no
 /// statistic reads (docs/numerics.md, "Step control").
-const ERROR_LEVEL: u32 = 4;
+const ERROR_FLOOR: f64 = 0.1;
 /// A level is left upwards after this many steps (times 2^backoff) whose error would stay below
 /// the tolerance at twice the step.
 const CALM_STEPS: u32 = 8;
-/// Doubling the step multiplies the error estimate by 4 (it is second order in h); a step grows
-/// only if 4 times its error ratio is below this margin.
+/// Growing the step by g multiplies the error estimate by g² (it is second order in h); a step
+/// grows only if g² times its error ratio is below this margin.
 const GROWTH_MARGIN: f64 = 0.5;
 /// The first step after a growth may have this error ratio (smooth Case II's first steps at
 /// 1 ms after 0.5 ms: 1.00–1.05; docs/numerics.md, "Step control").
@@ -98,7 +121,7 @@ const MAX_BACKOFF: u32 = 10;
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StepMemory {
-    /// The step is h_max/2^level.
+    /// The step is h_max/2^level above the error level ([`HhtParams::level_fraction`]).
     pub level: u32,
     /// Consecutive steps that could have been twice as long.
     pub calm: u32,
@@ -113,16 +136,17 @@ pub struct StepMemory {
 }
 
 impl StepMemory {
-    /// A full step of the level accepted with this error ratio: count it towards a growth
-    /// (below the error level, where only Newton's failures lead, whatever the ratio).
-    fn accept(&mut self, ratio: f64, error_level: u32) {
+    /// A full step of the level accepted with this error ratio, `grown_ratio` at the next level
+    /// up: count it towards a growth (below the error level, where only Newton's failures lead,
+    /// whatever the ratio).
+    fn accept(&mut self, grown_ratio: f64, error_level: u32) {
         let needed = CALM_STEPS << self.backoff;
         if self.grown && self.calm + 1 >= CALM_STEPS {
             // The grown level held: forget one failed growth.
             self.grown = false;
             self.backoff = self.backoff.saturating_sub(1);
         }
-        if self.level > 0 && (4.0 * ratio < GROWTH_MARGIN || self.level > error_level) {
+        if self.level > 0 && (grown_ratio < GROWTH_MARGIN || self.level > error_level) {
             self.calm += 1;
             if self.calm >= needed {
                 self.level -= 1;
@@ -403,7 +427,7 @@ impl Hht {
 
     /// The step the controller would take next for a largest step h_max.
     pub fn next_step(&self, h_max: f64) -> f64 {
-        h_max / f64::from(1u32 << self.control.level)
+        h_max * self.params.level_fraction(self.control.level)
     }
 
     /// Whether a saved state fits this integrator: its vectors and matrix of this model's sizes.
@@ -447,7 +471,8 @@ impl Hht {
         Ok(())
     }
 
-    /// Advances by `h`: with error control in steps h_max/2^k chosen by the local error, else in
+    /// Advances by `h`: with error control in steps h_max/2^k (down to the error floor) chosen by
+    /// the local error, else in
     /// equal internal steps no longer than `h_max`, a failing one retried as two halves, up to
     /// `max_halvings` deep. On failure the state is the one before the call.
     pub fn advance(
@@ -477,9 +502,9 @@ impl Hht {
     }
 
     /// Error-controlled steps up to t_end: a step whose error estimate exceeds the tolerance
-    /// (down to h_max/2^`error_level`), or whose Newton iteration fails (down to
-    /// h_max/2^[`MAX_LEVEL`]), is retried at half the step; after [`CALM_STEPS`] steps that
-    /// could have been twice as long, the step doubles (up to h_max).
+    /// (down to the error floor), or whose Newton iteration fails (down to level
+    /// [`MAX_LEVEL`]), is retried at the next level's step; after [`CALM_STEPS`] steps that
+    /// could have been the previous level's, the step grows to it (up to h_max).
     fn advance_controlled(
         &mut self,
         model: &mut dyn Dynamics,
@@ -492,17 +517,21 @@ impl Hht {
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
                 return Ok(());
             }
-            let level_h = self.next_step(h_max);
-            let (h, counts) = interval_step(remaining, level_h, interval);
-            let solved = self.solve(model, h).map(|()| self.error_ratio(h));
+            let p = self.params;
             let mut c = self.control;
+            let level_h = h_max * p.level_fraction(c.level);
+            let deeper_h = h_max * p.level_fraction(c.level + 1);
+            let (h, counts) = interval_step(remaining, level_h, deeper_h, interval);
+            let solved = self.solve(model, h).map(|()| self.error_ratio(h));
+            let error_level = p.error_level();
             match solved {
                 Ok(ratio)
-                    if ratio <= c.allowed_ratio(self.params.first_grown_ratio)
-                        || c.level >= self.params.error_level.min(MAX_LEVEL) =>
+                    if ratio <= c.allowed_ratio(p.first_grown_ratio) || c.level >= error_level =>
                 {
                     if let Some(scale) = counts {
-                        c.accept(ratio * scale, self.params.error_level);
+                        let up =
+                            p.level_fraction(c.level.saturating_sub(1)) / p.level_fraction(c.level);
+                        c.accept(ratio * scale * up * up, error_level);
                     }
                     self.control = c;
                     self.commit(model, h);
@@ -721,8 +750,9 @@ impl Hht {
 /// the interval, a remainder that does not count. Else what remains split into equal steps no
 /// longer than the level's: an interval of 2.5 ms at 1 ms takes 3 × 0.833 ms, whose one
 /// factorization serves every such interval, instead of a remainder step that changes the
-/// matrix twice per interval; such a step counts if it is longer than the next level's.
-fn interval_step(remaining: f64, level_h: f64, interval: f64) -> (f64, Option<f64>) {
+/// matrix twice per interval; such a step counts if it is longer than the next level's,
+/// `deeper_h`.
+fn interval_step(remaining: f64, level_h: f64, deeper_h: f64, interval: f64) -> (f64, Option<f64>) {
     let whole = |r: f64| (r - r.round()).abs() <= 1e-6 * r.round().max(1.0);
     if whole(interval / level_h) {
         let h = if remaining <= level_h * (1.0 + 1e-6) {
@@ -736,6 +766,6 @@ fn interval_step(remaining: f64, level_h: f64, interval: f64) -> (f64, Option<f6
     let h = remaining / n;
     (
         h,
-        (h > 0.5 * level_h * (1.0 + 1e-6)).then(|| (level_h / h).powi(2)),
+        (h > deeper_h * (1.0 + 1e-6)).then(|| (level_h / h).powi(2)),
     )
 }

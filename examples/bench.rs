@@ -17,8 +17,8 @@
 //! the best of three; `--startup-only` stops there.
 //!
 //! `--scale` multiplies every regime's horizon (10–30 s). `--tolerance` and `--max-step`
-//! override the step control's, `--error-floor` the smallest step the error
-//! estimate asks for (a fraction of h_max, `HhtParams::error_floor`), `--comm` every regime's communication step.
+//! override the step control's, `--error-floor` the smallest step the error estimate asks for
+//! (a fraction of h_max, `HhtParams::error_floor`), `--comm` every regime's communication step.
 //! `--compare` adds the unoptimised reference kernels (dual-number element and contact forces)
 //! at fixed 0.1 ms. `--before` adds the previous rounds, in the same
 //! run: the step control with the error floor at h_max/16 (62.5 µs), without the first grown
@@ -37,6 +37,7 @@ use regimes::{Metrics, Regime, Trace};
 
 /// One run's settings: label, internal step and step tolerance (None: the scenario's), mesh
 /// (None: the `--meshes` one) and error floor (None: the default).
+#[derive(Default)]
 struct Setting {
     label: &'static str,
     internal_step: Option<f64>,
@@ -175,43 +176,29 @@ fn main() {
             label: "fixed 0.05 ms",
             internal_step: Some(5e-5),
             tolerance: Some(0.0),
-            mesh: None,
-            error_floor: None,
-            first_grown_ratio: None,
-            reference_kernels: false,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
     }
     settings.push(Setting {
         label: "fixed 0.1 ms",
         internal_step: Some(1e-4),
         tolerance: Some(0.0),
-        mesh: None,
-        error_floor: None,
-        first_grown_ratio: None,
-        reference_kernels: false,
-        friction: FrictionLaw::Tanh,
+        ..Setting::default()
     });
     settings.push(Setting {
         label: "step control",
         internal_step: number("--max-step"),
         tolerance: number("--tolerance"),
-        mesh: None,
         error_floor: number("--error-floor"),
-        first_grown_ratio: None,
-        reference_kernels: false,
-        friction: FrictionLaw::Tanh,
+        ..Setting::default()
     });
     if flag("--compare") {
         settings.push(Setting {
             label: "fixed 0.1 ms, ref. kernels",
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
-            mesh: None,
-            error_floor: None,
-            first_grown_ratio: None,
             reference_kernels: true,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
     }
     if flag("--stick") {
@@ -221,56 +208,36 @@ fn main() {
             label: "step control, stick law",
             internal_step: number("--max-step"),
             tolerance: number("--tolerance"),
-            mesh: None,
-            error_floor: None,
-            first_grown_ratio: None,
-            reference_kernels: false,
             friction: FrictionLaw::Stick,
+            ..Setting::default()
         });
     }
     if flag("--before") {
         // The previous rounds in the same run: the step control with the floor at h_max/16 and
-        // without the first grown step's allowance, and the 47.5 m mesh at fixed 0.1 ms and with its step control (the error
-        // estimate down to h_max/4096).
+        // without the first grown step's allowance, and the 47.5 m mesh at fixed 0.1 ms and with
+        // its step control (the error estimate down to h_max/4096).
         settings.push(Setting {
             label: "before: floor h_max/16",
-            internal_step: None,
-            tolerance: None,
-            mesh: None,
             error_floor: Some(1.0 / 16.0),
-            first_grown_ratio: None,
-            reference_kernels: false,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
         settings.push(Setting {
             label: "before: no allowance",
-            internal_step: None,
-            tolerance: None,
-            mesh: None,
-            error_floor: None,
             first_grown_ratio: Some(1.0),
-            reference_kernels: false,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
         settings.push(Setting {
             label: "before: 47.5 m, fixed 0.1 ms",
             internal_step: Some(1e-4),
             tolerance: Some(0.0),
             mesh: Some(BEFORE_MESH),
-            error_floor: None,
-            first_grown_ratio: None,
-            reference_kernels: false,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
         settings.push(Setting {
             label: "before: 47.5 m, control",
-            internal_step: None,
-            tolerance: None,
             mesh: Some(BEFORE_MESH),
             error_floor: Some(1.0 / 4096.0),
-            first_grown_ratio: None,
-            reference_kernels: false,
-            friction: FrictionLaw::Tanh,
+            ..Setting::default()
         });
     }
     // Each regime on each mesh (`--meshes`, as in examples/convergence.rs; the scenario's own

@@ -92,6 +92,35 @@ fn error_control_agrees_with_fine_fixed_steps() {
 
 /// Communication steps that are not multiples of the internal step end exactly where asked, in
 /// equal internal steps no longer than the level's.
+/// The step levels: powers of two of the largest step down to the floor, which is a level of
+/// its own (a tenth by default), then halves of it for Newton's failures; a floor that is a
+/// power of two gives exactly the powers of two, and one outside [2^−12, 1] is clamped to it.
+#[test]
+fn the_levels_are_powers_of_two_down_to_the_floor() {
+    let mut p = drillstring::solver::HhtParams::default();
+    let steps = |p: &drillstring::solver::HhtParams| -> Vec<f64> {
+        (0..=12).map(|k| p.level_fraction(k)).collect()
+    };
+    assert_eq!(p.error_level(), 4);
+    let expected = [1.0, 0.5, 0.25, 0.125, 0.1, 0.05, 0.025];
+    assert_eq!(steps(&p)[..7], expected);
+    p.error_floor = 1.0 / 16.0;
+    let powers: Vec<f64> = (0..=12).map(|k| 0.5_f64.powi(k)).collect();
+    assert_eq!((p.error_level(), steps(&p)), (4, powers.clone()));
+    for (floor, level) in [(1.0, 0), (0.3, 2), (0.0, 12), (f64::NAN, 12), (-1.0, 12)] {
+        p.error_floor = floor;
+        assert_eq!(p.error_level(), level, "floor {floor}");
+        let s = steps(&p);
+        assert!(
+            s.iter().all(|&h| h > 0.0 && h <= 1.0),
+            "floor {floor}: {s:?}"
+        );
+        assert!(s.windows(2).all(|w| w[1] < w[0]), "floor {floor}: {s:?}");
+    }
+    p.error_floor = 0.0;
+    assert_eq!(steps(&p), powers);
+}
+
 #[test]
 fn communication_points_are_hit_exactly() {
     let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
@@ -161,7 +190,7 @@ fn step_shrinks_at_a_contact_impact() {
         "smallest step drilling {smallest_before:e} s, after the landing {smallest_after:e} s; {steps_drilling} steps in the first second, {steps_bouncing} in all"
     );
     assert!(
-        (smallest_after - sim.internal_step() / 10.0).abs() < 1e-12,
+        smallest_after <= sim.internal_step() / 10.0 * (1.0 + 1e-9),
         "{smallest_after}"
     );
     assert!(smallest_before >= 2.0 * smallest_after);

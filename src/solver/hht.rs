@@ -12,14 +12,14 @@
 //! third of the steps.
 //!
 //! Error control (docs/numerics.md, "Step control"): with `step_tolerance` > 0 the step is
-//! h_max/2^k, the level k chosen by the local velocity error estimate e = h |γ − ½|
+//! h_max/2^k down to the error floor (h_max/10), the level k chosen by the local velocity error estimate e = h |γ − ½|
 //! (q̈_{n+1} − q̈_n): the velocity the Newmark update with γ > ½ adds against the trapezoidal
 //! rule, i.e. the step's share of HHT's numerical dissipation, which is what separates a
 //! large-step run from a fine one in the torsional and axial modes. (The displacement estimate
 //! of Zienkiewicz & Xie, h² |β − 1/6| Δq̈, let 1 ms steps through at 1.5 % of the bit speed's
-//! range on a short string.) Steps are powers-of-two fractions of h_max down to the error floor
-//! (h_max/10), so that the factored matrix changes only when the level does, and communication
-//! points fall on step ends.
+//! range on a short string.) Steps are powers-of-two fractions of h_max and the floor, so that
+//! the factored matrix changes only when the level does, and communication points fall on step
+//! ends.
 
 use super::{ColumnRuns, Dynamics, SparseLu, StepEnd, Tangent};
 use crate::error::StepError;
@@ -46,7 +46,8 @@ pub struct HhtParams {
     /// 0: fixed steps.
     pub step_tolerance: f64,
     /// The smallest step the error estimate asks for, as a fraction of h_max (1/10 by default:
-    /// 0.1 ms at the default 1 ms). The levels above it are h_max/2^k.
+    /// 0.1 ms at the default 1 ms), in [2^−12, 1] (clamped to it). The levels above it are
+    /// h_max/2^k.
     pub error_floor: f64,
     /// The error ratio the first step after a growth may have (1.25 by default; 1: as any other
     /// step).
@@ -75,9 +76,20 @@ impl HhtParams {
     /// The error estimate's deepest level: the first whose power-of-two step h_max/2^k is at
     /// most the floor; its step is the floor.
     pub fn error_level(&self) -> u32 {
+        let floor = self.floor();
         (0..MAX_LEVEL)
-            .find(|&k| 0.5_f64.powi(k as i32) <= self.error_floor * (1.0 + 1e-9))
+            .find(|&k| 0.5_f64.powi(k as i32) <= floor * (1.0 + 1e-9))
             .unwrap_or(MAX_LEVEL)
+    }
+
+    /// The error floor within [2^−12, 1] (NaN: 2^−12), so that no level's step is zero.
+    fn floor(&self) -> f64 {
+        let smallest = 0.5_f64.powi(MAX_LEVEL as i32);
+        if self.error_floor >= smallest {
+            self.error_floor.min(1.0)
+        } else {
+            smallest
+        }
     }
 
     /// A level's step as a fraction of h_max: 2^−k above the error level, the floor at it, and
@@ -87,7 +99,7 @@ impl HhtParams {
         if level < k {
             0.5_f64.powi(level as i32)
         } else {
-            self.error_floor.min(1.0) * 0.5_f64.powi((level - k) as i32)
+            self.floor() * 0.5_f64.powi((level - k) as i32)
         }
     }
 }
@@ -98,7 +110,7 @@ impl Default for HhtParams {
     }
 }
 
-/// Deepest step level, for steps whose Newton iteration fails: the error floor / 2^8.
+/// Deepest step level, for steps whose Newton iteration fails (the default floor / 2^8).
 const MAX_LEVEL: u32 = 12;
 /// The smallest step the error estimate asks for by default: h_max/10, the paper's converged
 /// 0.1 ms at the default 1 ms. A step there is accepted whatever its estimate: at a contact or
@@ -106,7 +118,7 @@ const MAX_LEVEL: u32 = 12;
 /// statistic reads (docs/numerics.md, "Step control").
 const ERROR_FLOOR: f64 = 0.1;
 /// A level is left upwards after this many steps (times 2^backoff) whose error would stay below
-/// the tolerance at twice the step.
+/// the tolerance at the level above's step.
 const CALM_STEPS: u32 = 8;
 /// Growing the step by g multiplies the error estimate by g² (it is second order in h); a step
 /// grows only if g² times its error ratio is below this margin.
@@ -123,7 +135,7 @@ const MAX_BACKOFF: u32 = 10;
 pub struct StepMemory {
     /// The step is h_max/2^level above the error level ([`HhtParams::level_fraction`]).
     pub level: u32,
-    /// Consecutive steps that could have been twice as long.
+    /// Consecutive steps that could have been the level above's.
     pub calm: u32,
     /// Growths that were followed by a rejection at the grown step: each doubles the calm
     /// steps needed before the next growth, so that a level the error estimate does not
@@ -170,7 +182,7 @@ impl StepMemory {
         }
     }
 
-    /// A step refused (error too large or Newton failed): halve it.
+    /// A step refused (error too large or Newton failed): go to the next level's step.
     fn reject(&mut self) {
         if self.grown {
             self.backoff = (self.backoff + 1).min(MAX_BACKOFF);
@@ -472,9 +484,9 @@ impl Hht {
     }
 
     /// Advances by `h`: with error control in steps h_max/2^k (down to the error floor) chosen by
-    /// the local error, else in
-    /// equal internal steps no longer than `h_max`, a failing one retried as two halves, up to
-    /// `max_halvings` deep. On failure the state is the one before the call.
+    /// the local error, else in equal internal steps no longer than `h_max`, a failing one
+    /// retried as two halves, up to `max_halvings` deep. On failure the state is the one before
+    /// the call.
     pub fn advance(
         &mut self,
         model: &mut dyn Dynamics,

@@ -4,9 +4,10 @@ Axes (NAME=v1,v2,... or NAME=start:stop:count) and fixed values are any FMI inpu
 in SI units, typed by the modelDescription. The grid is the product of the axes, the first axis
 slowest. A run: the FMU started at the point's values (steady drilling at those inputs), then
 steps of DT = 0.01 s to the horizon. Results per point: stick_slip_index at the horizon (the
-FMU's own, over its last ssi_window), the means of rop, surface_torque and weight_on_bit and
-the maximum of max_contact_force over the samples with t > horizon/2, and error: empty, or why
-the point failed. A failed point never stops the sweep.
+FMU's own, over its last ssi_window), the means of rop, surface_torque and weight_on_bit, the
+minimum of weight_on_bit (0: the bit left the bottom, bit bounce) and the maximum of
+max_contact_force over the samples with t > horizon/2, and error: empty, or why the point
+failed. A failed point never stops the sweep.
 
 Writes DIR/sweep.csv (DIR/points_done.csv gets each point as it finishes; DIR/runs/ caches the
 runs); DIR/ssi_map.png when two of the axes are wob_setpoint and top_drive_speed (one panel per
@@ -30,6 +31,7 @@ RESULTS = [
     "mean_rop",
     "mean_surface_torque",
     "mean_weight_on_bit",
+    "min_weight_on_bit",
     "max_contact_force",
 ]
 COLUMNS = RESULTS + ["error"]
@@ -40,6 +42,7 @@ UNITS = {
     "mean_rop": "m/s",
     "mean_surface_torque": "N.m",
     "mean_weight_on_bit": "N",
+    "min_weight_on_bit": "N",
     "max_contact_force": "N",
     "error": "",
 }
@@ -103,6 +106,7 @@ def row_of(result, horizon, window):
         "mean_rop": float(np.mean(rec["rop"][last])),
         "mean_surface_torque": float(np.mean(rec["surface_torque"][last])),
         "mean_weight_on_bit": float(np.mean(rec["weight_on_bit"][last])),
+        "min_weight_on_bit": float(np.min(rec["weight_on_bit"][last])),
         "max_contact_force": float(np.max(rec["max_contact_force"][last])),
         "error": "",
     }

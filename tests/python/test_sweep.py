@@ -26,7 +26,7 @@ START = {"config_file": str(SHORT), "ssi_window": 0.5}
 
 def reference(fmu_path, values, horizon):
     """The result columns from fmpy.simulate_fmu (a fresh instance, fmpy's own loop and
-    recorder at 0.01 s): the SSI at the horizon, means and maximum over t > horizon/2."""
+    recorder at 0.01 s): the SSI at the horizon, means, minimum and maximum over t > horizon/2."""
     r = fmpy.simulate_fmu(
         fmu_path,
         stop_time=horizon,
@@ -42,6 +42,7 @@ def reference(fmu_path, values, horizon):
         "mean_rop": np.mean(last["rop"]),
         "mean_surface_torque": np.mean(last["surface_torque"]),
         "mean_weight_on_bit": np.mean(last["weight_on_bit"]),
+        "min_weight_on_bit": np.min(last["weight_on_bit"]),
         "max_contact_force": np.max(last["max_contact_force"]),
     }
 
@@ -96,6 +97,7 @@ def test_csv_columns_and_the_map_show_the_csv(result):
         "mean_rop",
         "mean_surface_torque",
         "mean_weight_on_bit",
+        "min_weight_on_bit",
         "max_contact_force",
         "error",
     ]

@@ -13,6 +13,7 @@ speed's running 1 s mean, which leaves out any torsional vibration at the bit fa
 
 import pathlib
 import time
+from xml.etree import ElementTree
 
 import numpy as np
 from tqdm import tqdm
@@ -167,15 +168,27 @@ def feed_inputs(components, connections, get_value):
         connector.value = get_value(components[c.startElement], c.startConnector)
 
 
+def osp_base_step(config):
+    """The BaseStepSize (s) of an OspSystemStructure.xml: the step libcosim takes from it."""
+    root = ElementTree.parse(config).getroot()
+    found = [e.text for e in root.iter() if e.tag.rsplit("}", 1)[-1] == "BaseStepSize"]
+    return float(found[0])
+
+
 def run_libcosim(stop, step, values=None, config=OSP, label=None):
     """One rig run in libcosim from `config`, OspSystemStructure.xml or rig.ssp: its operating
-    point, any of it replaced by `values` (as point() gives them)."""
+    point, any of it replaced by `values` (as point() gives them). libcosim takes the step from
+    an OspSystemStructure.xml's BaseStepSize (0.01 s), not from its caller: for another `step`
+    the rig is loaded from rig.ssp, whose step is given here (until 2026-12-24 such a run took
+    the file's steps and its rows were labelled with `step`'s times)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
     config = pathlib.Path(config)
+    if config.suffix != ".ssp" and abs(osp_base_step(config) - step) > 1e-9 * step:
+        config = SSP
     if config.suffix == ".ssp":
         # libcosimpy takes this step in integer nanoseconds (0.01 would be 0, and fail).
         ex = CosimExecution.from_ssp_file(str(config), round(step * 1e9))
@@ -197,6 +210,10 @@ def run_libcosim(stop, step, values=None, config=OSP, label=None):
         rows.append(
             [obs.last_real_values(index[fmu], [vr[fmu][name]])[0] for name, fmu in SIGNALS.items()]
         )
+    # The rows are labelled k * step: the execution must have taken exactly those steps.
+    end = ex.status().current_time * 1e-9
+    if abs(end - len(rows) * step) > 1e-6:
+        raise RuntimeError(f"libcosim ran to {end:g} s, not {len(rows) * step:g} s")
     return table(rows, step)
 
 

@@ -5,6 +5,7 @@ the drive started at the string's steady torque), 20 s, and the bit speed's mean
 the project's own master loop (rig.run_reference, given the operating point and no file).
 `pytest -s` prints the means."""
 
+import numpy as np
 import pytest
 
 from drillstring import rig
@@ -56,3 +57,21 @@ def test_the_engine_runs_the_operating_point(reference, engine):
     assert r["top_drive_speed"].mean() == pytest.approx(SPEED, rel=0.02)
     # Within 0.5 % of the reference, so that any two engines agree within 1 %.
     assert mean == pytest.approx(ref, rel=0.005)
+
+
+def test_libcosim_takes_a_step_other_than_the_files(intended):
+    """OspSystemStructure.xml fixes libcosim's step at 0.01 s: at 5 ms the rig runs from rig.ssp,
+    its execution ends at the last row's time, and its bit speed follows the reference loop's at
+    5 ms (the 0.01 s run's rows, labelled 5 ms, would be twice as far on)."""
+    stop, step = 0.5, 0.005
+    assert rig.osp_base_step(rig.OSP) == 0.01
+    r = rig.run_libcosim(stop, step)
+    ref = rig.run_reference(intended, stop, step)
+    coarse = rig.run_reference(intended, 2 * stop, 2 * step)
+    assert len(r["time"]) == len(ref["time"]) == round(stop / step)
+    ours = np.max(np.abs(r["bit_angular_velocity"] - ref["bit_angular_velocity"]))
+    mislabelled = np.max(np.abs(coarse["bit_angular_velocity"] - ref["bit_angular_velocity"]))
+    print(
+        f"\nlargest bit speed difference: {ours:.2e} rad/s; a 0.01 s run so labelled: {mislabelled:.2e}"
+    )
+    assert ours < 0.01 * mislabelled

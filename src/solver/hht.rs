@@ -12,14 +12,14 @@
 //! third of the steps.
 //!
 //! Error control (docs/numerics.md, "Step control"): with `step_tolerance` > 0 the step is
-//! h_max/2^k down to the error floor (h_max/10), the level k chosen by the local velocity error estimate e = h |γ − ½|
-//! (q̈_{n+1} − q̈_n): the velocity the Newmark update with γ > ½ adds against the trapezoidal
-//! rule, i.e. the step's share of HHT's numerical dissipation, which is what separates a
-//! large-step run from a fine one in the torsional and axial modes. (The displacement estimate
-//! of Zienkiewicz & Xie, h² |β − 1/6| Δq̈, let 1 ms steps through at 1.5 % of the bit speed's
-//! range on a short string.) Steps are powers-of-two fractions of h_max and the floor, so that
-//! the factored matrix changes only when the level does, and communication points fall on step
-//! ends.
+//! h_max/2^k down to the error floor (h_max/10), the level k chosen by the local velocity error
+//! estimate e = h |γ − ½| (q̈_{n+1} − q̈_n): the velocity the Newmark update with γ > ½ adds
+//! against the trapezoidal rule, i.e. the step's share of HHT's numerical dissipation, which is
+//! what separates a large-step run from a fine one in the torsional and axial modes. (The
+//! displacement estimate of Zienkiewicz & Xie, h² |β − 1/6| Δq̈, let 1 ms steps through at 1.5 %
+//! of the bit speed's range on a short string.) Steps are powers-of-two fractions of h_max and
+//! the floor, so that the factored matrix changes only when the level does, and communication
+//! points fall on step ends.
 
 use super::{ColumnRuns, Dynamics, SparseLu, StepEnd, Tangent};
 use crate::error::StepError;
@@ -70,9 +70,7 @@ impl HhtParams {
             first_grown_ratio: FIRST_GROWN_RATIO,
         }
     }
-}
 
-impl HhtParams {
     /// The error estimate's deepest level: the first whose power-of-two step h_max/2^k is at
     /// most the floor; its step is the floor.
     pub fn error_level(&self) -> u32 {
@@ -171,8 +169,8 @@ impl StepMemory {
     }
 
     /// The error ratio a step of the level may have: `first_grown` (1.25 by default) for the
-    /// first step after a growth, whose estimate also holds the accelerations the shorter steps carried
-    /// above the longer step's reach, which its numerical dissipation takes out at once
+    /// first step after a growth, whose estimate also holds the accelerations the shorter steps
+    /// carried above the longer step's reach, which its numerical dissipation takes out at once
     /// (docs/numerics.md, "Step control").
     fn allowed_ratio(&self, first_grown: f64) -> f64 {
         if self.grown && self.calm == 0 {

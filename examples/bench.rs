@@ -20,11 +20,10 @@
 //! override the step control's, `--error-floor` the smallest step the error estimate asks for
 //! (a fraction of h_max, `HhtParams::error_floor`), `--comm` every regime's communication step.
 //! `--compare` adds the unoptimised reference kernels (dual-number element and contact forces)
-//! at fixed 0.1 ms. `--before` adds the previous rounds, in the same
-//! run: the step control with the error floor at h_max/16 (62.5 µs), without the first grown
-//! step's allowance (`first_grown_ratio` 1), and
-//! the 47.5 m mesh at fixed 0.1 ms and with the step control as it was (the error estimate down
-//! to h_max/4096); their statistics are compared with this round's reference. `--stick` adds
+//! at fixed 0.1 ms. `--before` adds the previous rounds, in the same run: the step control with
+//! the error floor at h_max/16 (62.5 µs), without the first grown step's allowance
+//! (`first_grown_ratio` 1), and the 47.5 m mesh at fixed 0.1 ms and with the step control as it
+//! was (the error estimate down to h_max/4096); their statistics are compared with this round's reference. `--stick` adds
 //! the step control under the stick law (`friction.law = "stick"`), whose deviation from the tanh
 //! reference is a difference of laws.
 

@@ -90,8 +90,6 @@ fn error_control_agrees_with_fine_fixed_steps() {
     assert!(na * 5 < nb);
 }
 
-/// Communication steps that are not multiples of the internal step end exactly where asked, in
-/// equal internal steps no longer than the level's.
 /// The step levels: powers of two of the largest step down to the floor, which is a level of
 /// its own (a tenth by default), then halves of it for Newton's failures; a floor that is a
 /// power of two gives exactly the powers of two, and one outside [2^−12, 1] is clamped to it.
@@ -121,6 +119,8 @@ fn the_levels_are_powers_of_two_down_to_the_floor() {
     assert_eq!(steps(&p), powers);
 }
 
+/// Communication steps that are not multiples of the internal step end exactly where asked, in
+/// equal internal steps no longer than the level's.
 #[test]
 fn communication_points_are_hit_exactly() {
     let mut sim = Simulation::from_scenario(&short(), &DRILLING).unwrap();
